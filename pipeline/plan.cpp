@@ -155,7 +155,7 @@ std::vector<Scene> expand_scenes(const Recipe& recipe) {
   std::vector<Scene> scenes;
   const auto points = sweep_points(recipe.sweep);
   for (std::size_t p = 0; p < points.size(); ++p) {
-    const json params = apply_sweep_point(recipe.params, points[p]);
+    const json params = scene_parameters(recipe, points[p]);
     std::string label;
     for (const auto& [path, value] : points[p]) {
       label += fmt::format("{}={}, ", short_name(path),

@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -111,6 +112,9 @@ class Loader {
       const auto& spec = stage->spec();
       recipe.params[spec.section] = load_section(root[spec.section], spec);
     }
+    recipe.presets = section_presets();
+    recipe.given_paths = given_paths_;
+    recipe.params = scene_parameters(recipe, {});
     recipe.sweep = load_sweep(root["sweep"], recipe.params);
     recipe.outputs = load_outputs(root["outputs"]);
     check_every_point(recipe);
@@ -146,6 +150,7 @@ class Loader {
     for (const auto& param : spec.params) {
       const std::string path = spec.section + "." + param.name;
       const bool given = node && node.IsMap() && node[param.name];
+      if (given) given_paths_.insert(path);
       section[param.name] =
           given ? convert_value(node[param.name], param, path, file_) : param.default_value;
     }
@@ -305,12 +310,42 @@ class Loader {
           where = axis.value_locations.front();
         }
       }
-      check_blend(apply_sweep_point(recipe.params, point), where);
+      check_blend(scene_parameters(recipe, point), where);
     }
+  }
+
+  // Every stage's presets, completed (SectionPresets).
+  std::vector<SectionPresets> section_presets() const {
+    std::vector<SectionPresets> tables;
+    for (const stages::Stage* stage : registry_.all()) {
+      const stages::StageSpec& spec = stage->spec();
+      if (spec.presets.empty()) continue;
+      SectionPresets table{spec.section, spec.preset_param, {}};
+      std::set<std::string> controlled;
+      for (const auto& preset : spec.presets) {
+        for (const auto& item : preset.values.items()) controlled.insert(item.key());
+      }
+      for (const auto& preset : spec.presets) {
+        json values = json::object();
+        for (const auto& name : controlled) {
+          const auto param = std::find_if(spec.params.begin(), spec.params.end(),
+                                          [&](const ParamSpec& p) { return p.name == name; });
+          if (param == spec.params.end()) {
+            throw std::logic_error(fmt::format("preset {}.{} = {} sets unknown parameter {}",
+                                               spec.section, spec.preset_param, preset.name, name));
+          }
+          values[name] = preset.values.contains(name) ? preset.values[name] : param->default_value;
+        }
+        table.values[preset.name] = std::move(values);
+      }
+      tables.push_back(std::move(table));
+    }
+    return tables;
   }
 
   std::string file_;
   const stages::StageRegistry& registry_;
+  mutable std::set<std::string> given_paths_;  // filled as load_section reads the file
 };
 
 }  // namespace
@@ -360,6 +395,22 @@ json apply_sweep_point(const json& params, const std::vector<std::pair<std::stri
     }
   }
   return result;
+}
+
+json scene_parameters(const Recipe& recipe, const SweepPoint& point) {
+  json params = apply_sweep_point(recipe.params, point);
+  for (const SectionPresets& table : recipe.presets) {
+    json& section = params[table.section];
+    const auto chosen = table.values.find(section.at(table.param).get<std::string>());
+    if (chosen == table.values.end()) continue;  // the schema allows only known names
+    for (const auto& item : chosen->second.items()) {
+      const std::string path = table.section + "." + item.key();
+      const bool swept = std::any_of(point.begin(), point.end(),
+                                     [&](const auto& axis) { return axis.first == path; });
+      if (!swept && recipe.given_paths.count(path) == 0) section[item.key()] = item.value();
+    }
+  }
+  return params;
 }
 
 void check_blend(const json& params, const SourceLocation& where) {

@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -46,6 +48,15 @@ struct Sweep {
   int replicates = 1;
 };
 
+// The presets of one section, each completed to every parameter any of
+// them sets (a preset that leaves one out has its default there), so that
+// resolving one preset after another always gives the last one's values.
+struct SectionPresets {
+  std::string section;
+  std::string param;  // the String parameter that names the preset
+  std::map<std::string, nlohmann::json> values;  // preset name -> {parameter: value}
+};
+
 struct Recipe {
   std::filesystem::path file;
   std::string campaign;
@@ -54,6 +65,10 @@ struct Recipe {
   // object per stage section ("sampling", "placement", ...).
   nlohmann::json params;
   Sweep sweep;
+  // "section.name" of every stage parameter the file sets itself: a
+  // preset's value never replaces one of these (nor a swept one).
+  std::set<std::string> given_paths;
+  std::vector<SectionPresets> presets;
   std::vector<std::string> outputs;
   std::string text_digest;  // of the recipe file's bytes
   SourceLocation components_location;
@@ -75,6 +90,10 @@ std::vector<SweepPoint> sweep_points(const Sweep& sweep);
 // Applies a sweep point (path -> value) to a copy of the base parameters.
 nlohmann::json apply_sweep_point(const nlohmann::json& params,
                                  const std::vector<std::pair<std::string, nlohmann::json>>& point);
+
+// The parameters of one scene: the base with the sweep point applied and
+// every section's preset resolved (the point's own preset if it sweeps one).
+nlohmann::json scene_parameters(const Recipe& recipe, const SweepPoint& point);
 
 // Checks what must hold across fields (fractions add up to 1, one kind of
 // fraction, number fractions need target_n); `where` locates the message.

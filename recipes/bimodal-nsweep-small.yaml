@@ -27,6 +27,13 @@ sampling:
 placement:
   phi0: 0.05
 
+# The thesis protocol (its authors' scripts), so that these results keep
+# their meaning whatever the default protocol of new recipes is.
+compression:
+  protocol: thesis
+adhesion:
+  protocol: thesis
+
 # Fewer particles than the full study: 50 bins keep at least 4 particles in
 # each bin at N = 200 (the full study uses the thesis's 200).
 master_curve:

@@ -16,6 +16,13 @@ sampling:
 placement:
   phi0: 0.05
 
+# The thesis protocol (its authors' scripts), so that these results keep
+# their meaning whatever the default protocol of new recipes is.
+compression:
+  protocol: thesis
+adhesion:
+  protocol: thesis
+
 sweep:
   replicates: 40
   grid:

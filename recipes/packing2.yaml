@@ -20,4 +20,11 @@ sampling:
 placement:
   phi0: 0.05
 
+# The thesis protocol (its authors' scripts), so that these results keep
+# their meaning whatever the default protocol of new recipes is.
+compression:
+  protocol: thesis
+adhesion:
+  protocol: thesis
+
 outputs: [sample, place]

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "stages/lammps/lammps_stage_params.h"
+#include "stages/lammps_protocols.h"
 #include "stages/lammps/lammps_stage_results.h"
 #include "stages/lammps/lammps_stage_runner.h"
 #include "stages/lammps_stage_io.h"
@@ -59,7 +60,7 @@ double adhesion_surface_energy(const json& section) {
 
 AdhereStage::AdhereStage() {
   spec_.name = "adhere";
-  spec_.version = 1;
+  spec_.version = 2;
   spec_.section = kSection;
   spec_.summary = "JKR adhesion (NVE, fixed cell) until the zero-contact particles have settled";
   spec_.inputs = {"compress"};
@@ -111,6 +112,9 @@ AdhereStage::AdhereStage() {
       "further: 3e-2 is about twice that bound (1e-2 would fail most adhesive packings)");
   spec_.params.insert(spec_.params.end(), control.begin(), control.end());
   spec_.tables = {lammps::exit_criteria_table(spec_.name)};
+  spec_.preset_param = kProtocolParam;
+  spec_.presets = adhesion_protocols();
+  spec_.params.insert(spec_.params.begin() + 1, protocol_param(spec_.presets));  // after `enabled`
 }
 
 StageResult AdhereStage::run(const StageContext& context) const {

@@ -4,6 +4,7 @@
 
 #include "stages/geometry/periodic_cell.h"
 #include "stages/lammps/lammps_stage_params.h"
+#include "stages/lammps_protocols.h"
 #include "stages/lammps/lammps_stage_results.h"
 #include "stages/lammps/lammps_stage_runner.h"
 #include "stages/lammps_stage_io.h"
@@ -18,14 +19,21 @@ namespace {
 
 constexpr const char* kSection = "compression";
 
-lammps::DriverControl compression_control(const json& section, const ParticleState& placed,
-                                          const StageContext& context, const fs::path& run_dir) {
-  lammps::DriverControl c = lammps_stage_control("compress", section, placed, context, run_dir);
+}  // namespace
+
+void apply_compression_section(const json& section, lammps::DriverControl& c) {
+  // These three lammps_stage_control sets as well; here too, so that the
+  // protocol tests can drive the driver from a section alone.
+  lammps::apply_run_control(section, c);
+  c.timestep.fraction = section.at("timestep_fraction").get<double>();
+  c.timestep.resolve_contact_stiffness = section.at("resolve_contact_stiffness").get<bool>();
   c.contact = lammps::contact_settings_from(section, lammps::ContactModel::Hertz);
   c.barostat.enabled = true;
   c.barostat.pressure = section.at("pressure").get<double>();
   c.barostat.damping_time = section.at("pressure_damping").get<double>();
   c.barostat.temperature = section.at("barostat_temperature").get<double>();
+  c.barostat.drag = section.at("barostat_drag").get<double>();
+  c.barostat.precompression_factor = section.at("precompression_pressure_factor").get<double>();
   c.timestep.initial_fraction = section.at("initial_timestep_fraction").get<double>();
   c.timestep.initial_steps = section.at("initial_steps").get<std::int64_t>();
   c.timestep.initial_max_speed = section.at("initial_max_speed").get<double>();
@@ -35,14 +43,11 @@ lammps::DriverControl compression_control(const json& section, const ParticleSta
   c.exit.criteria = {
       {lammps::Criterion::Cundall, section.at("cundall_tolerance").get<double>()},
       {lammps::Criterion::PressureRatio, section.at("pressure_ratio_tolerance").get<double>()}};
-  return c;
 }
-
-}  // namespace
 
 CompressStage::CompressStage() {
   spec_.name = "compress";
-  spec_.version = 1;
+  spec_.version = 2;
   spec_.section = kSection;
   spec_.summary = "NPH compression with frictionless Hertz contacts until C and PR are small";
   spec_.inputs = {"place"};
@@ -59,6 +64,13 @@ CompressStage::CompressStage() {
        "barostat damping time Pdamp (Sec. 3.1; cell inertia, Eq. 2.20)"},
       {"barostat_temperature", ParamType::Float, 1e-5, 0.0, false, std::nullopt, true, {}, "lj",
        "ptemp: the temperature in the barostat's mass, needed as the atoms start at rest"},
+      {"barostat_drag", ParamType::Float, 0.0, 0.0, true, std::nullopt, true, {}, "",
+       "drag factor of fix nph on the barostat (LAMMPS fix nh `drag`; 0: none, the thesis): "
+       "damps the cell's oscillation about the jammed volume"},
+      {"precompression_pressure_factor", ParamType::Float, 1.0, 1.0, true, 1e4, true, {}, "",
+       "staged compression (a ppipe addition): first at this multiple of P until the exit rule "
+       "holds there, then on at P until it holds again (1: one stage, the thesis). Under P the "
+       "settling is slow because the forces that rearrange the packing are small"},
       {"initial_timestep_fraction", ParamType::Float, 40.0, 0.0, false, std::nullopt, true, {},
        "", "T0: dt = Hertz collision time (Eq. 2.10) / T0 during the first initial_steps"},
       {"initial_steps", ParamType::Int, 100000, 0.0, true, std::nullopt, true, {}, "steps",
@@ -87,6 +99,9 @@ CompressStage::CompressStage() {
             "the exit rule holds (Sec. 3.1 / Appendix A.3: 1e-2)");
   spec_.params.insert(spec_.params.end(), control.begin(), control.end());
   spec_.tables = {lammps::exit_criteria_table(spec_.name)};
+  spec_.preset_param = kProtocolParam;
+  spec_.presets = compression_protocols();
+  spec_.params.insert(spec_.params.begin(), protocol_param(spec_.presets));
 }
 
 StageResult CompressStage::run(const StageContext& context) const {
@@ -100,7 +115,9 @@ StageResult CompressStage::run(const StageContext& context) const {
   lammps::write_lammps_data_file(run_dir / kLammpsStartDataName,
                                  lammps_start_state(placed, {}, {}),
                                  "ppipe compress start state (placement, at rest)");
-  const lammps::DriverControl control = compression_control(section, placed, context, run_dir);
+  lammps::DriverControl control =
+      lammps_stage_control("compress", section, placed, context, run_dir);
+  apply_compression_section(section, control);
   const json summary = lammps::run_lammps_driver(
       control, lammps::effective_mpi_ranks(lammps::mpi_ranks_from(section)),
       context.report_progress);

@@ -15,9 +15,16 @@
 // lammps.log, start.data (the LAMMPS data file it started from).
 #pragma once
 
+#include "stages/lammps/driver_control.h"
 #include "stages/stage.h"
 
 namespace ppipe::stages {
+
+// What a `compression` section (defaults and protocol resolved) asks of the
+// driver: the contact model, the barostat, the timestep schedule, the exit
+// rule and the run control. The rest (files, cell, identity) comes from
+// lammps_stage_control.
+void apply_compression_section(const nlohmann::json& section, lammps::DriverControl& control);
 
 class CompressStage final : public Stage {
  public:

@@ -96,6 +96,19 @@ struct GroupSpec {
   std::vector<std::string> across;
 };
 
+// A named protocol of a section (`compression.protocol: fast`): values for
+// some of the section's parameters, picked by one name. It resolves to
+// ordinary parameter values before any key is computed, so a key holds the
+// resolved values and never the name (the preset parameter itself is out of
+// the key); values a recipe sets itself, in the file or in a sweep, win.
+// A parameter a preset leaves out takes its ParamSpec default, so the
+// preset that sets nothing is exactly the defaults.
+struct ParamPreset {
+  std::string name;
+  std::string doc;
+  nlohmann::json values = nlohmann::json::object();  // parameter name -> value
+};
+
 struct StageSpec {
   std::string name;
   int version = 1;
@@ -109,6 +122,10 @@ struct StageSpec {
   std::string summary;                  // one line for --help and docs
   std::vector<TableSpec> tables;        // result tables beyond the scalars
   GroupSpec group;                      // set for stages over many scenes
+  // Named presets of this section's parameters, chosen by the String
+  // parameter `preset_param` (whose choices are the presets' names).
+  std::string preset_param;
+  std::vector<ParamPreset> presets;
 };
 
 // One member scene of a group stage.

@@ -60,7 +60,9 @@ json to_json(const DriverControl& c) {
            {{"enabled", c.barostat.enabled},
             {"pressure", c.barostat.pressure},
             {"damping_time", c.barostat.damping_time},
-            {"temperature", c.barostat.temperature}}},
+            {"temperature", c.barostat.temperature},
+            {"drag", c.barostat.drag},
+            {"precompression_factor", c.barostat.precompression_factor}}},
           {"neighbor",
            {{"skin", c.neighbor.skin},
             {"collection_upper_diameters", c.neighbor.collection_upper_diameters}}},
@@ -94,6 +96,8 @@ DriverControl driver_control_from_json(const json& j) {
     c.barostat.pressure = b.at("pressure").get<double>();
     c.barostat.damping_time = b.at("damping_time").get<double>();
     c.barostat.temperature = b.at("temperature").get<double>();
+    c.barostat.drag = b.at("drag").get<double>();
+    c.barostat.precompression_factor = b.at("precompression_factor").get<double>();
     const json& n = j.at("neighbor");
     c.neighbor.skin = n.at("skin").get<double>();
     c.neighbor.collection_upper_diameters =

@@ -17,7 +17,8 @@
 //   contact                {model: "hertz"|"jkr", youngs_modulus,
 //                           poisson_ratio, restitution, damping_map:
 //                           "tsuji"|"tsuji/exact", surface_energy}
-//   barostat               {enabled, pressure, damping_time, temperature}
+//   barostat               {enabled, pressure, damping_time, temperature, drag,
+//                           precompression_factor}
 //   neighbor               {skin, collection_upper_diameters: [...]}
 //   timestep               TimestepSchedule (timestep_schedule.h)
 //   exit                   ExitRule (exit_criteria.h)
@@ -48,7 +49,11 @@ struct BarostatSettings {
   bool enabled = false;
   double pressure = 1e-6;     // P, on x, y, z; the tilts are held at 0
   double damping_time = 1e4;  // Pdamp
+  double drag = 0.0;           // fix nh's drag on the barostat (0: none, the thesis)
   double temperature = 1e-5;  // ptemp: the atoms start at rest
+  // A staged compression: first at this multiple of P until the exit rule
+  // holds there, then at P until it holds again (1: one stage, the thesis).
+  double precompression_factor = 1.0;
 };
 
 struct NeighborSettings {

@@ -66,8 +66,15 @@ class DriverRun {
  private:
   void command(const std::string& block) { lammps_commands_string(handle_, block.c_str()); }
   void say(const std::string& line) const;
+  // The control with the barostat at the pressure of the current stage.
+  DriverControl stage_control() const;
+  // Ends the first stage of a staged compression: the barostat at P.
+  void end_precompression();
   void start_fresh();
   void resume(const Checkpoint& checkpoint);
+  // Continues an uninterrupted run from the checkpoint it has just written,
+  // exactly as a rerun after a kill would: see the comment at its call.
+  void continue_from_own_checkpoint();
   // Runs up to `steps` steps; returns how many ran (fewer: fix halt).
   std::int64_t run_steps(std::int64_t steps);
   // Rank 0's answer on every rank: the branch after it is collective, and
@@ -123,18 +130,64 @@ void DriverRun::say(const std::string& line) const {
   std::fflush(stdout);
 }
 
+DriverControl DriverRun::stage_control() const {
+  DriverControl c = control_;
+  if (state_.precompressing) c.barostat.pressure *= c.barostat.precompression_factor;
+  return c;
+}
+
+void DriverRun::end_precompression() {
+  state_.precompressing = false;
+  state_.precompression_end_step = state_.step;
+  // The criteria must hold anew at P.
+  state_.satisfied.clear();
+  // A fix defined again under its ID replaces the old one; the new
+  // barostat starts at rest from the current cell.
+  command(integrator_command(stage_control().barostat));
+  say(fmt::format("precompression at {} x P ended at step {}; on at P",
+                  control_.barostat.precompression_factor, state_.step));
+}
+
 void DriverRun::start_fresh() {
+  state_.precompressing =
+      control_.barostat.enabled && control_.barostat.precompression_factor > 1.0;
   command(fresh_setup_commands(control_));
-  command(model_commands(control_));
+  command(model_commands(stage_control()));
   command("run 0 post no\n");  // forces and pressure of the start state
 }
 
 void DriverRun::resume(const Checkpoint& checkpoint) {
-  command(resume_setup_commands(checkpoint.restart_file));
-  command(model_commands(control_));
-  command(timestep_command(checkpoint.state.timestep));
   state_ = checkpoint.state;
+  command(resume_setup_commands(checkpoint.restart_file));
+  command(model_commands(stage_control()));
+  command(timestep_command(checkpoint.state.timestep));
   state_.resumed_from_step = checkpoint.step;
+  if (checkpoint.state.mpi_ranks != ranks_) state_.rank_count_changed = true;
+  state_.mpi_ranks = ranks_;
+}
+
+void DriverRun::continue_from_own_checkpoint() {
+  // Rank 0 committed the checkpoint's files; the others read them next.
+  if (ranks_ > 1) MPI_Barrier(MPI_Comm_f2c(lammps_get_mpi_comm(handle_)));
+  const std::optional<Checkpoint> written =
+      newest_checkpoint(control_.run_dir, control_.run_identity);
+  if (!written || written->step != state_.step) {
+    throw std::runtime_error(
+        fmt::format("the checkpoint of step {} cannot be read back", state_.step));
+  }
+  // `clear` rebuilds LAMMPS's style tables: the project's styles again.
+  command("clear\n");
+  register_project_styles(handle_);
+  // What this attempt has spent stays its own; the physical state is the
+  // one read back, as a rerun would read it.
+  const DriverState spent = state_;
+  resume(*written);
+  state_.wall_seconds_before = spent.wall_seconds_before;
+  state_.loop_seconds_before = spent.loop_seconds_before;
+  state_.steps_run_before = spent.steps_run_before;
+  state_.attempts_before = spent.attempts_before;
+  state_.resumed_from_step = spent.resumed_from_step;
+  state_.rank_count_changed = spent.rank_count_changed;
 }
 
 // The halt limits of the next chunk: the exploding kinetic energy
@@ -248,7 +301,9 @@ json DriverRun::summary(const TimeSeriesRow* row, const PackingAnalysis* a) cons
             {"mpi_ranks", ranks_},
             {"attempts", state_.attempts_before + 1},
             {"resumed", state_.resumed_from_step >= 0},
-            {"resumed_from_step", state_.resumed_from_step}};
+            {"resumed_from_step", state_.resumed_from_step},
+            {"rank_count_changed", state_.rank_count_changed},
+            {"precompression_end_step", state_.precompression_end_step}};
   if (row) s["final"] = to_json(*row);
   if (a) {
     s["nonrattler_coordination_pruned"] = a->nonrattler_coordination_pruned;
@@ -300,6 +355,7 @@ int DriverRun::run() {
   } else {
     say(fmt::format("starting {} from {}", control_.phase, control_.start_data.string()));
     start_fresh();
+    state_.mpi_ranks = ranks_;
   }
   initial_atoms_ = static_cast<std::int64_t>(lammps_get_natoms(handle_));
   {
@@ -375,7 +431,9 @@ int DriverRun::run() {
     const ExitDecision decision = evaluate_exit(control_.exit, values, state_.satisfied);
     state_.satisfied = decision.satisfied;
     remember_for_next_check(analysis);
-    if (decision.exit) {
+    if (decision.exit && state_.precompressing) {
+      end_precompression();
+    } else if (decision.exit) {
       // Sec. 3.1 / Appendix A.3: the packing's overlaps, not the transient
       // ones of collisions on the way, must stay below the limit.
       if (auto problem =
@@ -396,6 +454,14 @@ int DriverRun::run() {
     if (timestep_update_due(control_.timestep, state_.step)) set_timestep(analysis);
     if (control_.checkpoint_interval > 0 && state_.step % control_.checkpoint_interval == 0) {
       write_checkpoint();
+      // Same key, same bytes: LAMMPS's restart files do not hold all of a
+      // run's state (the neighbour lists and their last build, the atoms'
+      // order in memory), so a run resumed from a checkpoint goes on along
+      // a different trajectory than one that was never interrupted (the
+      // quickstart's scene 1 ended at phi 0.7084 uninterrupted, 0.6897
+      // resumed at step 40 000). Every run therefore passes through its
+      // own checkpoint, and a resume is then the same path as no resume.
+      continue_from_own_checkpoint();
     }
   }
 }

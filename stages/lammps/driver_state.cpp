@@ -110,7 +110,11 @@ json to_json(const DriverState& s) {
           {"loop_seconds_before", s.loop_seconds_before},
           {"steps_run_before", s.steps_run_before},
           {"attempts_before", s.attempts_before},
-          {"resumed_from_step", s.resumed_from_step}};
+          {"resumed_from_step", s.resumed_from_step},
+          {"rank_count_changed", s.rank_count_changed},
+          {"mpi_ranks", s.mpi_ranks},
+          {"precompressing", s.precompressing},
+          {"precompression_end_step", s.precompression_end_step}};
 }
 
 DriverState driver_state_from_json(const json& j) {
@@ -128,6 +132,10 @@ DriverState driver_state_from_json(const json& j) {
   s.steps_run_before = j.at("steps_run_before").get<std::int64_t>();
   s.attempts_before = j.at("attempts_before").get<int>();
   s.resumed_from_step = j.at("resumed_from_step").get<std::int64_t>();
+  s.rank_count_changed = j.at("rank_count_changed").get<bool>();
+  s.mpi_ranks = j.at("mpi_ranks").get<int>();
+  s.precompressing = j.at("precompressing").get<bool>();
+  s.precompression_end_step = j.at("precompression_end_step").get<std::int64_t>();
   return s;
 }
 

@@ -58,6 +58,15 @@ struct DriverState {
   std::int64_t steps_run_before = 0;  // steps computed by earlier attempts
   int attempts_before = 0;
   std::int64_t resumed_from_step = -1;  // -1: this attempt started fresh
+  // Whether any earlier attempt ran on another number of MPI ranks than the
+  // one after it. A resume is bit-identical to an uninterrupted run only on
+  // the same rank count; a result says when it is not.
+  bool rank_count_changed = false;
+  // In the first stage of a staged compression (precompression_factor > 1),
+  // and the step at which the run went on at P (-1: not yet, or unstaged).
+  bool precompressing = false;
+  std::int64_t precompression_end_step = -1;
+  int mpi_ranks = 1;  // of the attempt that wrote this state
 };
 
 nlohmann::json to_json(const DriverState& state);

@@ -51,6 +51,8 @@ std::string neighbor_commands(const NeighborSettings& n, const ContactSettings& 
       n.skin, n.collection_upper_diameters.size(), bounds);
 }
 
+}  // namespace
+
 std::string integrator_command(const BarostatSettings& b) {
   if (!b.enabled) return fmt::format("fix {} all nve/sphere\n", kIntegratorFixId);
   // Thesis Sec. 3.1 / the thesis authors' scripts: x, y, z at P, the three tilts at 0,
@@ -60,10 +62,12 @@ std::string integrator_command(const BarostatSettings& b) {
   const std::string t = fmt::format("0 0 {:.17g}", b.damping_time);
   return "fix " + std::string(kIntegratorFixId) + " all nph/sphere x " + p + " y " + p + " z " + p +
          " xy " + t + " xz " + t + " yz " + t +
-         fmt::format(" nreset 1 pchain 0 ptemp {:.17g}\n", b.temperature);
+         fmt::format(" nreset 1 pchain 0 ptemp {:.17g}", b.temperature) +
+         // fix nh's drag damps the barostat's oscillation: the ringing of the
+         // cell about the jammed volume that the contacts alone damp slowly.
+         (b.drag > 0 ? fmt::format(" drag {:.17g}\n", b.drag) : std::string("\n"));
 }
 
-}  // namespace
 
 std::string fresh_setup_commands(const DriverControl& control) {
   return "units lj\n" + contact_model_prerequisite_commands() + "boundary p p p\n" +

@@ -24,6 +24,8 @@ std::string resume_setup_commands(const std::filesystem::path& restart_file);
 // gets no pairs under `neighbor multi`), the integrator (NPH on all six
 // cell degrees of freedom, or NVE), and the thermo output.
 std::string model_commands(const DriverControl& control);
+// The integrator: fix nph/sphere with the barostat (compress) or nve/sphere.
+std::string integrator_command(const BarostatSettings& barostat);
 
 std::string timestep_command(double timestep);
 

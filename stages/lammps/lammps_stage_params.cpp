@@ -41,8 +41,8 @@ std::vector<ParamSpec> run_control_params(double default_max_relative_overlap,
       {"checkpoint_interval", ParamType::Int, 100000, 0.0, true, std::nullopt, true, {},
        "steps",
        "steps between restart files in the staging folder (a multiple of check_interval; 0: "
-       "none); a rerun continues from the newest",
-       false},
+       "none); a rerun continues from the newest. In the key: every run passes through its "
+       "own checkpoints, so that a resumed run is bit-identical to an uninterrupted one"},
       {"mpi_ranks", ParamType::Int, 1, 1.0, true, 4096.0, true, {}, "ranks",
        "MPI ranks for LAMMPS (mpirun -np K when > 1; $PPIPE_MPI_RANKS overrides); speed only",
        false},

@@ -46,6 +46,11 @@ void add_run_results(const json& s, const std::string& stage, stages::StageResul
   result.add("attempts", s.at("attempts").get<double>());
   result.add("resumed", s.at("resumed").get<bool>() ? 1.0 : 0.0);
   result.add("resumed_from_step", s.at("resumed_from_step").get<double>(), "steps");
+  // 1: an attempt resumed a checkpoint written on another rank count, so the
+  // result is a valid continuation but not the uninterrupted run's bytes.
+  result.add("resumed_on_other_rank_count", s.at("rank_count_changed").get<bool>() ? 1.0 : 0.0);
+  // The step at which a staged compression went on at P (-1: one stage).
+  result.add("precompression_end_step", s.at("precompression_end_step").get<double>(), "steps");
 
   result.add("phi", last.packing_fraction);
   result.add("Z", last.mean_coordination, "contacts");

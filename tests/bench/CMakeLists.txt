@@ -9,3 +9,8 @@ target_link_libraries(analysis_bench PRIVATE ppipe_stages)
 
 add_executable(lmpm_bench lmpm_bench.cpp)
 target_link_libraries(lmpm_bench PRIVATE ppipe_physics)
+
+# tools/bench/protocol_bench.sh: run time against error of the LAMMPS
+# protocols, from the benchmark store's database.
+add_executable(protocol_table protocol_table.cpp)
+target_link_libraries(protocol_table PRIVATE ppipe_pipeline ppipe_physics)

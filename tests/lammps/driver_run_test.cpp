@@ -95,42 +95,11 @@ TEST_F(CompressedScene, CompressionReachesItsExitRuleJammed) {
 
 TEST_F(CompressedScene, AdhesionSticksTheZeroContactParticles) {
   const RunFinalState compressed = read_run_final_state(dir_->path() / kRunFileName);
-  // The adhere stage's release (Sec. 3.1) with the thesis surface energy.
-  const double gamma = physics::surface_energy_for_relative_overlap(5.0, 1e-2);
-  const double r_max =
-      0.5 * *std::max_element(compressed.diameters.begin(), compressed.diameters.end());
-  auto velocities = compressed.velocities;
-  physics::RandomStream stream(3);
-  const std::size_t released = physics::release_zero_contact_particles(
-      velocities, compressed.contact_counts, physics::adhesion_release_speed(gamma, r_max, 2.5, 10),
-      physics::ReleaseScaling::EachParticle, stream);
-  ASSERT_GT(released, 20u);
-
   testing::TempDir adhesion;
-  DataFileState start;
-  start.positions = compressed.positions;
-  start.images = compressed.images;
-  start.velocities = velocities;
-  start.diameters = compressed.diameters;
-  for (std::size_t i = 0; i < start.size(); ++i) start.types.push_back(1);
-  start.box_h = compressed.box_h;
-  start.box_origin = compressed.box_origin;
-  write_lammps_data_file(adhesion / "start.data", start, "adhesion test");
-  DriverControl c = scenes::compression_control(adhesion.path(), collection_upper_);
-  c.phase = "adhere";
-  c.run_identity = "test-adhere";
-  c.atom_types = 1;
-  c.barostat.enabled = false;
-  c.contact.model = ContactModel::Jkr;
-  c.contact.surface_energy = gamma;
-  c.timestep.initial_steps = 0;
-  c.timestep.initial_max_speed = 0.0;
-  c.timestep.update_interval = 0;
-  c.max_relative_overlap = 3e-2;
-  c.exit = {{{Criterion::ZeroContactFraction, 0.01},
-             {Criterion::RattlerFractionChange, 0.01},
-             {Criterion::CoordinationChange, 0.01}},
-            Combination::All};
+  std::size_t released = 0;
+  const DriverControl c =
+      scenes::adhesion_control(adhesion.path(), compressed, collection_upper_, &released);
+  ASSERT_GT(released, 20u);
   const json s = run_lammps_driver(c, 1, quiet);
   const TimeSeriesRow last = time_series_row_from_json(s.at("final"));
   const double before = static_cast<double>(std::count(compressed.contact_counts.begin(),

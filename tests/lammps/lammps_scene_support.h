@@ -14,6 +14,9 @@
 
 #include "stages/lammps/driver_control.h"
 #include "stages/lammps/lammps_data_file.h"
+#include "stages/lammps/run_artifact.h"
+#include "stages/physics/adhesion_release.h"
+#include "stages/physics/contact_mechanics.h"
 #include "stages/physics/collection_intervals.h"
 #include "stages/physics/random_placement.h"
 
@@ -66,6 +69,51 @@ inline DriverControl compression_control(const std::filesystem::path& run_dir,
   c.checkpoint_interval = 50000;
   c.max_steps = 600000;
   c.exit = {{{Criterion::Cundall, 1e-3}, {Criterion::PressureRatio, 1e-4}}, Combination::All};
+  return c;
+}
+
+// The adhere stage's start on a compressed packing (Sec. 3.1): the
+// zero-contact particles released at the thesis speed, the JKR model with
+// the thesis surface energy and the scripts' three exit criteria; writes
+// `start.data` into run_dir.
+inline DriverControl adhesion_control(const std::filesystem::path& run_dir,
+                                      const RunFinalState& compressed,
+                                      const std::vector<double>& collection_upper,
+                                      std::size_t* released = nullptr) {
+  const double gamma = physics::surface_energy_for_relative_overlap(5.0, 1e-2);
+  const double r_max =
+      0.5 * *std::max_element(compressed.diameters.begin(), compressed.diameters.end());
+  auto velocities = compressed.velocities;
+  physics::RandomStream stream(3);
+  const std::size_t count = physics::release_zero_contact_particles(
+      velocities, compressed.contact_counts, physics::adhesion_release_speed(gamma, r_max, 2.5, 10),
+      physics::ReleaseScaling::EachParticle, stream);
+  if (released) *released = count;
+
+  DataFileState start;
+  start.positions = compressed.positions;
+  start.images = compressed.images;
+  start.velocities = velocities;
+  start.diameters = compressed.diameters;
+  for (std::size_t i = 0; i < start.size(); ++i) start.types.push_back(1);
+  start.box_h = compressed.box_h;
+  start.box_origin = compressed.box_origin;
+  write_lammps_data_file(run_dir / "start.data", start, "adhesion test");
+  DriverControl c = compression_control(run_dir, collection_upper);
+  c.phase = "adhere";
+  c.run_identity = "test-adhere";
+  c.atom_types = 1;
+  c.barostat.enabled = false;
+  c.contact.model = ContactModel::Jkr;
+  c.contact.surface_energy = gamma;
+  c.timestep.initial_steps = 0;
+  c.timestep.initial_max_speed = 0.0;
+  c.timestep.update_interval = 0;
+  c.max_relative_overlap = 3e-2;
+  c.exit = {{{Criterion::ZeroContactFraction, 0.01},
+             {Criterion::RattlerFractionChange, 0.01},
+             {Criterion::CoordinationChange, 0.01}},
+            Combination::All};
   return c;
 }
 

@@ -59,9 +59,11 @@ TEST(CompressStage, DefaultsAreTheThesisProtocol) {
   EXPECT_EQ(param(stage, "pressure_ratio_tolerance").default_value, 0.001);
   EXPECT_EQ(param(stage, "max_steps").default_value, 8000000);
   EXPECT_EQ(param(stage, "max_relative_overlap").default_value, 1e-2);
-  // Speed and bookkeeping only: out of the key.
+  // Speed only: out of the key.
   EXPECT_FALSE(param(stage, "mpi_ranks").affects_result);
-  EXPECT_FALSE(param(stage, "checkpoint_interval").affects_result);
+  // Every run passes through its own checkpoints (bit-identical resume),
+  // so where they are decides the trajectory.
+  EXPECT_TRUE(param(stage, "checkpoint_interval").affects_result);
   EXPECT_TRUE(param(stage, "check_interval").affects_result);  // it decides when to stop
 }
 
