@@ -18,6 +18,8 @@ add_library(ppipe_pipeline STATIC
   status_printer.cpp
   orchestrator.cpp
   workspace.cpp
+  run_log.cpp
+  dry_run.cpp
 )
 # Subcommands, one file each.
 file(GLOB PPIPE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -5,6 +5,7 @@ add_library(ppipe_store STATIC
   atomic_dir.cpp
   content_store.cpp
   file_lock.cpp
+  exclusive_file.cpp
   hdf5_artifact.cpp
 )
 target_include_directories(ppipe_store PUBLIC ${PPIPE_ROOT})

@@ -1,10 +1,11 @@
 #include "store/atomic_dir.h"
 
+#include "store/exclusive_file.h"
+
 #include <fcntl.h>
 #include <stdio.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -31,41 +32,23 @@ void fsync_path(const fs::path& path, int flags) {
   ::close(fd);
 }
 
-std::string unique_suffix() {
-  static std::atomic<unsigned> counter{0};
-  return ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-}
-
 }  // namespace
 
 void write_file_atomic(const fs::path& target, std::string_view content) {
-  const fs::path temporary = target.string() + unique_suffix();
-  int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("cannot create", temporary);
-  const char* data = content.data();
-  size_t left = content.size();
-  while (left > 0) {
-    ssize_t written = ::write(fd, data, left);
-    if (written < 0) {
-      if (errno == EINTR) continue;
-      int saved = errno;
-      ::close(fd);
-      ::unlink(temporary.c_str());
-      errno = saved;
-      fail("cannot write", temporary);  // e.g. ENOSPC: the target is untouched
-    }
-    data += written;
-    left -= static_cast<size_t>(written);
+  // An unpredictable name, created exclusively: a link planted beside the
+  // target can neither be written through nor make the write fail for good.
+  TemporaryFile temporary = create_temporary_beside(target);
+  try {
+    write_all(temporary.fd.get(), content, temporary.path);  // e.g. ENOSPC: the target is untouched
+    if (::fsync(temporary.fd.get()) != 0) fail("cannot flush", temporary.path);
+    temporary.fd.close();
+  } catch (...) {
+    ::unlink(temporary.path.c_str());
+    throw;
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  if (::rename(temporary.path.c_str(), target.c_str()) != 0) {
     int saved = errno;
-    ::unlink(temporary.c_str());
-    errno = saved;
-    fail("cannot flush", temporary);
-  }
-  if (::rename(temporary.c_str(), target.c_str()) != 0) {
-    int saved = errno;
-    ::unlink(temporary.c_str());
+    ::unlink(temporary.path.c_str());
     errno = saved;
     fail("cannot rename onto", target);
   }

@@ -92,7 +92,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ChildOpti
     const int in = ::open("/dev/null", O_RDONLY);
     if (in < 0 || ::dup2(in, STDIN_FILENO) < 0) child_fail(status_pipe[1], errno);
     if (!log.empty()) {
-      const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+      const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW, 0644);
       if (out < 0 || ::dup2(out, STDOUT_FILENO) < 0 || ::dup2(out, STDERR_FILENO) < 0) {
         child_fail(status_pipe[1], errno);
       }
