@@ -22,6 +22,7 @@ set(PPIPE_LAMMPS_RUNNER_SOURCES
   lammps_stage_results.cpp
   lammps_stage_runner.cpp
   packing_monitor.cpp
+  pinned_driver.cpp
   run_artifact.cpp
   run_checks.cpp
   timestep_schedule.cpp

@@ -11,9 +11,10 @@
 
 #include "stages/lammps/child_process.h"
 #include "stages/lammps/driver_outcome.h"
+#include "stages/lammps/pinned_driver.h"
 #include "stages/stage.h"
 #include "store/atomic_dir.h"
-#include "store/digest.h"
+#include "store/exclusive_file.h"
 
 namespace ppipe::lammps {
 
@@ -41,13 +42,18 @@ std::string last_line(const fs::path& log) {
 }
 
 void append_attempt_header(const fs::path& log, const std::vector<std::string>& argv) {
-  std::ofstream out(log, std::ios::app);
   const std::time_t now = std::time(nullptr);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   std::string command;
   for (const auto& word : argv) command += (command.empty() ? "" : " ") + word;
-  out << kAttemptHeader << stamp << ": " << command << "\n";
+  const std::string line = kAttemptHeader + std::string(stamp) + ": " + command + "\n";
+  try {
+    const store::FileDescriptor out = store::open_for_append(log);  // never through a link
+    store::write_all(out.get(), line, log);
+  } catch (const std::runtime_error& e) {
+    throw StageFailure(e.what());
+  }
 }
 
 // Every start of the driver for this run, the current one included: the
@@ -113,23 +119,7 @@ void pin_lammps_driver(const fs::path& copies_dir) {
     return;  // no LAMMPS stage can run; each says so when it is reached
   }
   try {
-    // Named by the digest of what was copied, not of the original, which a
-    // rebuild may be rewriting at this moment.
-    fs::create_directories(copies_dir);
-    const fs::path temporary =
-        copies_dir / fmt::format(".ppipe-lammps.{}.tmp", static_cast<long>(::getpid()));
-    fs::copy_file(driver, temporary, fs::copy_options::overwrite_existing);
-    fs::permissions(temporary, fs::perms::owner_all | fs::perms::group_read |
-                                   fs::perms::group_exec | fs::perms::others_read |
-                                   fs::perms::others_exec);
-    const fs::path copy =
-        copies_dir / ("ppipe-lammps-" + store::file_digest_hex(temporary).substr(0, 16));
-    if (fs::exists(copy)) {
-      fs::remove(temporary);
-    } else {
-      store::sync_file(temporary);
-      fs::rename(temporary, copy);
-    }
+    const fs::path copy = pin_driver_copy(driver, copies_dir);
     ::setenv("PPIPE_LAMMPS_DRIVER", copy.c_str(), 1);
   } catch (const std::exception&) {
     // The driver in place still works; only a rebuild during the run
@@ -194,8 +184,20 @@ nlohmann::json run_lammps_driver(const DriverControl& control, int mpi_ranks,
   }
   write_driver_control(control_file, control);
 
-  const std::vector<std::string> argv =
-      driver_command(find_lammps_driver(), control_file, mpi_ranks);
+  // A pinned driver runs only as the bytes that match its name; the
+  // verified copy lives in the run folder for this attempt only.
+  remove_verified_copies(dir);
+  const fs::path found = find_lammps_driver();
+  const bool pinned = pinned_driver_digest(found).has_value();
+  const fs::path driver = pinned ? verified_driver_copy(found, dir) : found;
+  struct RemoveAfterwards {
+    fs::path file;
+    ~RemoveAfterwards() {
+      std::error_code ec;
+      if (!file.empty()) fs::remove(file, ec);
+    }
+  } remove_copy{pinned ? driver : fs::path()};
+  const std::vector<std::string> argv = driver_command(driver, control_file, mpi_ranks);
   std::error_code size_error;
   const std::uintmax_t log_size = fs::file_size(log, size_error);
   const std::uintmax_t attempt_start = size_error ? 0 : log_size;

@@ -12,6 +12,7 @@
 #include "stages/adhere_stage.h"
 #include "stages/lammps/driver_control.h"
 #include "stages/lammps/lammps_stage_runner.h"
+#include "stages/lammps/pinned_driver.h"
 #include "stages/packing_source.h"
 #include "stages/particle_artifact.h"
 #include "tests/support/temp_dir.h"
@@ -219,6 +220,57 @@ TEST(LammpsStageFailures, MissingDriverIsNamed) {
   FakeDriverRun run("exit 0");
   ::setenv("PPIPE_LAMMPS_DRIVER", "/no/such/ppipe-lammps", 1);
   EXPECT_NE(std::string(run.failure().what()).find("/no/such/ppipe-lammps"), std::string::npos);
+}
+
+// A file put in place of the pinned driver (STORE/bin/ppipe-lammps-<digest>)
+// is never run: its content does not match the digest its name carries.
+TEST(LammpsStageFailures, PinnedDriverThatDoesNotMatchItsDigestIsNotStarted) {
+  FakeDriverRun run("exit 0");
+  testing::TempDir bin;
+  const fs::path marker = bin / "marker";
+  const fs::path pinned = bin / "ppipe-lammps-0123456789abcdef";
+  std::ofstream(pinned) << "#!/bin/sh\ntouch " << marker.string() << "\n";
+  ::chmod(pinned.c_str(), 0755);
+  ::setenv("PPIPE_LAMMPS_DRIVER", pinned.c_str(), 1);
+  const std::string message = run.failure().what();
+  EXPECT_NE(message.find("does not match its digest: expected 0123456789abcdef, found "),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find(pinned.string()), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(marker));
+
+  // Nor is a link put in its place, whatever it points to.
+  fs::remove(pinned);
+  const fs::path script = bin / "script";
+  std::ofstream(script) << "#!/bin/sh\ntouch " << marker.string() << "\n";
+  ::chmod(script.c_str(), 0755);
+  fs::create_symlink(script, pinned);
+  const std::string linked = run.failure().what();
+  EXPECT_NE(linked.find("symbolic link"), std::string::npos) << linked;
+  EXPECT_FALSE(fs::exists(marker));
+}
+
+// A pinned driver that matches its name runs, from a verified private copy
+// in the run folder that is gone afterwards.
+TEST(LammpsStageRuns, PinnedDriverThatMatchesItsDigestRuns) {
+  testing::TempDir dir;
+  const std::string program =
+      "#!/bin/sh\ncat > outcome.json <<EOF\n"
+      "{\"status\": \"succeeded\", \"reason\": \"\", \"summary\": {\"attempts\": 1}}\nEOF\n";
+  const fs::path pinned = dir / ("ppipe-lammps-" + lammps::driver_digest(program));
+  std::ofstream(pinned) << program;
+  ::chmod(pinned.c_str(), 0755);
+  ::setenv("PPIPE_LAMMPS_DRIVER", pinned.c_str(), 1);
+  lammps::DriverControl control;
+  control.run_dir = dir / "run";
+  fs::create_directories(control.run_dir);
+  const json summary = lammps::run_lammps_driver(control, 1, [](const std::string&) {});
+  ::unsetenv("PPIPE_LAMMPS_DRIVER");
+  EXPECT_EQ(summary.at("attempts").get<int>(), 1);
+  for (const auto& entry : fs::directory_iterator(control.run_dir)) {
+    EXPECT_EQ(entry.path().filename().string().find("verified"), std::string::npos)
+        << entry.path();
+  }
 }
 
 TEST(LammpsStageFailures, IntervalsNotOnTheCheckGridAreRecipeErrors) {
