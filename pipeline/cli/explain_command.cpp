@@ -1,6 +1,7 @@
 // `ppipe explain RECIPE`: why each stage will run (or why not).
 #include <fmt/format.h>
 
+#include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/plan.h"
 #include "pipeline/stage_key.h"
@@ -92,7 +93,11 @@ void add_explain_command(CLI::App& app, int& exit_code) {
   command->add_option("--store", args->store, "the store folder (default: .ppipe/ beside the recipe)");
   command->add_option("--scene", args->scene, "only this scene id");
   command->add_option("--stage", args->stage, "only this stage");
-  command->callback([args, &exit_code] { exit_code = guarded("explain", [&] { return explain(*args); }); });
+  command->callback([args, &exit_code] {
+    make_absolute(args->recipe);
+    make_absolute(args->store);
+    exit_code = guarded("explain", [&] { return explain(*args); });
+  });
 }
 
 }  // namespace ppipe::cli

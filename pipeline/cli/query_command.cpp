@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/cli/table_printer.h"
 #include "pipeline/workspace.h"
@@ -66,7 +67,10 @@ void add_query_command(CLI::App& app, int& exit_code) {
   command->add_option("--store", args->store, "the store folder")->capture_default_str();
   auto* csv = command->add_flag("--csv", args->csv, "print CSV");
   command->add_flag("--json", args->json, "print a JSON list of objects")->excludes(csv);
-  command->callback([args, &exit_code] { exit_code = guarded("query", [&] { return query(*args); }); });
+  command->callback([args, &exit_code] {
+    make_absolute(args->store);
+    exit_code = guarded("query", [&] { return query(*args); });
+  });
 }
 
 }  // namespace ppipe::cli

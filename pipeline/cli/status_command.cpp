@@ -4,6 +4,7 @@
 
 #include <map>
 
+#include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/cli/table_printer.h"
 #include "pipeline/plan.h"
@@ -94,7 +95,11 @@ void add_status_command(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand("status", "Done, cached, failed and pending stages of a campaign");
   command->add_option("recipe", args->recipe, "the recipe (YAML)")->required();
   command->add_option("--store", args->store, "the store folder (default: .ppipe/ beside the recipe)");
-  command->callback([args, &exit_code] { exit_code = guarded("status", [&] { return status(*args); }); });
+  command->callback([args, &exit_code] {
+    make_absolute(args->recipe);
+    make_absolute(args->store);
+    exit_code = guarded("status", [&] { return status(*args); });
+  });
 }
 
 }  // namespace ppipe::cli

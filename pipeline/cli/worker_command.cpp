@@ -3,6 +3,7 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/worker.h"
 #include "stages/registry.h"
@@ -26,6 +27,7 @@ void add_worker_command(CLI::App& app, int& exit_code) {
         return;
       }
     }
+    make_absolute(*job_dir);
     exit_code = pipeline::run_job(*job_dir, stages::default_registry());
   });
 }

@@ -195,6 +195,20 @@ TEST(LammpsStages, ReplacingTheBuildMidwayKeepsTheCampaignsDriver) {
   EXPECT_EQ(pinned[0].size(), std::string("ppipe-lammps-").size() + 16);
 }
 
+// A relative --store: the pinned driver's path was relative, and the stage
+// starts the driver after changing into its run folder, so every LAMMPS
+// stage failed with "cannot start relstore/bin/ppipe-lammps-...".
+TEST(LammpsStages, RelativeStoreRunsTheDriver) {
+  TempDir dir;
+  write_recipe(dir, lammps_recipe("", "", "compress"), "qs.yaml");
+  const auto run =
+      run_process({kPpipe, "run", "qs.yaml", "--store", "relstore", "-j", "1"}, dir.path());
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_EQ((run.out + run.err).find("cannot start"), std::string::npos) << run.out << run.err;
+  EXPECT_EQ(run_status(dir / "relstore", 1, "compress"), "done|\n");
+  EXPECT_FALSE(fs::exists(dir / ".ppipe"));
+}
+
 TEST(LammpsStages, ErrorsAndInstabilitiesAreReportedPerScene) {
   TempDir dir;
   // Scene 1: a timestep of several collision times (T0 = 0.2): unstable.
