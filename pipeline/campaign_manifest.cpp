@@ -1,5 +1,7 @@
 #include "pipeline/campaign_manifest.h"
 
+#include <algorithm>
+
 #include "store/atomic_dir.h"
 #include "store/digest.h"
 
@@ -60,45 +62,82 @@ void index_stored_object(const store::ContentStore& store, ResultsDatabase& data
   database.record_success(node, scene_ids, result, components, info, /*cache_hit=*/true);
 }
 
-std::size_t rebuild_database(store::ContentStore& store, ResultsDatabase& database) {
-  std::size_t restored = 0;
+std::vector<fs::path> campaign_manifest_files(const store::ContentStore& store) {
+  std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(store.campaigns_dir())) {
-    if (entry.path().extension() != ".json") continue;
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+StoredCampaign read_campaign_manifest(const fs::path& file) {
+  try {
+    const json manifest = json::parse(store::read_file(file));
+    const int format = manifest.at("format").get<int>();
+    if (format != kCampaignManifestFormat) {
+      throw std::runtime_error("format " + std::to_string(format) + ", not " +
+                               std::to_string(kCampaignManifestFormat));
+    }
+    StoredCampaign campaign;
+    campaign.name = manifest.at("campaign").get<std::string>();
+    campaign.recipe_path = manifest.at("recipe_path").get<std::string>();
+    campaign.recipe_digest = manifest.at("recipe_digest").get<std::string>();
+    campaign.seed = manifest.at("seed").get<std::uint64_t>();
+    Plan& plan = campaign.plan;
+    for (const auto& s : manifest.at("scenes")) {
+      Scene scene;
+      scene.index = plan.scenes.size();
+      scene.point_digest = s.at("point_digest").get<std::string>();
+      scene.sweep_index = s.at("sweep_index").get<std::size_t>();
+      scene.replicate = s.at("replicate").get<int>();
+      scene.seed = s.at("seed").get<std::uint64_t>();
+      scene.label = s.at("label").get<std::string>();
+      for (const auto& pv : s.at("point")) {
+        scene.point.emplace_back(pv.at(0).get<std::string>(), pv.at(1));
+      }
+      scene.params = s.at("params");
+      campaign.scene_ids.push_back(s.at("scene_id").get<std::int64_t>());
+      plan.scenes.push_back(std::move(scene));
+    }
+    for (const auto& n : manifest.at("stages")) {
+      PlanNode node;
+      node.key = n.at("key").get<std::string>();
+      if (!store::is_key(node.key)) throw std::runtime_error("'" + node.key + "' is not a key");
+      node.stage = n.at("stage").get<std::string>();
+      node.stage_version = n.at("stage_version").get<int>();
+      node.key_text = n.at("key_text").get<std::string>();
+      node.scenes = n.at("scenes").get<std::vector<std::size_t>>();
+      for (std::size_t scene : node.scenes) {
+        if (scene >= plan.scenes.size()) throw std::runtime_error("a stage names a missing scene");
+      }
+      if (node.scenes.empty()) throw std::runtime_error("a stage names no scene");
+      plan.nodes.push_back(std::move(node));
+    }
+    return campaign;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("damaged campaign manifest " + file.string() + ": " + e.what());
+  }
+}
+
+std::set<std::string> keys_named_by_manifests(const store::ContentStore& store) {
+  std::set<std::string> keys;
+  for (const fs::path& file : campaign_manifest_files(store)) {
+    for (const PlanNode& node : read_campaign_manifest(file).plan.nodes) keys.insert(node.key);
+  }
+  return keys;
+}
+
+std::size_t rebuild_database(store::ContentStore& store, ResultsDatabase& database,
+                             std::vector<std::string>* problems) {
+  std::size_t restored = 0;
+  for (const fs::path& file : campaign_manifest_files(store)) {
     try {
-      const json manifest = json::parse(store::read_file(entry.path()));
-      if (manifest.at("format").get<int>() != kCampaignManifestFormat) continue;
-      Plan plan;
-      std::vector<std::int64_t> fixed_ids;
-      for (const auto& s : manifest.at("scenes")) {
-        Scene scene;
-        scene.index = plan.scenes.size();
-        scene.point_digest = s.at("point_digest").get<std::string>();
-        scene.sweep_index = s.at("sweep_index").get<std::size_t>();
-        scene.replicate = s.at("replicate").get<int>();
-        scene.seed = s.at("seed").get<std::uint64_t>();
-        scene.label = s.at("label").get<std::string>();
-        for (const auto& pv : s.at("point")) {
-          scene.point.emplace_back(pv.at(0).get<std::string>(), pv.at(1));
-        }
-        scene.params = s.at("params");
-        fixed_ids.push_back(s.at("scene_id").get<std::int64_t>());
-        plan.scenes.push_back(std::move(scene));
-      }
-      for (const auto& n : manifest.at("stages")) {
-        PlanNode node;
-        node.key = n.at("key").get<std::string>();
-        node.stage = n.at("stage").get<std::string>();
-        node.stage_version = n.at("stage_version").get<int>();
-        node.key_text = n.at("key_text").get<std::string>();
-        node.scenes = n.at("scenes").get<std::vector<std::size_t>>();
-        plan.nodes.push_back(std::move(node));
-      }
+      const StoredCampaign campaign = read_campaign_manifest(file);
+      const Plan& plan = campaign.plan;
       std::vector<std::int64_t> scene_ids;
-      database.register_campaign(manifest.at("campaign").get<std::string>(),
-                                 manifest.at("recipe_path").get<std::string>(),
-                                 manifest.at("recipe_digest").get<std::string>(),
-                                 manifest.at("seed").get<std::uint64_t>(), plan.scenes, scene_ids,
-                                 fixed_ids);
+      database.register_campaign(campaign.name, campaign.recipe_path, campaign.recipe_digest,
+                                 campaign.seed, plan.scenes, scene_ids, campaign.scene_ids);
       std::vector<bool> in_store;
       for (const PlanNode& node : plan.nodes) {
         in_store.push_back(store.lookup(node.key) == store::LookupResult::Valid);
@@ -110,8 +149,10 @@ std::size_t rebuild_database(store::ContentStore& store, ResultsDatabase& databa
         index_stored_object(store, database, plan.nodes[i], scene_ids, components);
       }
       ++restored;
-    } catch (const std::exception&) {
-      continue;  // a damaged manifest costs that campaign's index, nothing else
+    } catch (const std::exception& e) {
+      // That campaign's index is missing until its manifest is repaired;
+      // the caller says so, naming the file (e.what() does).
+      if (problems) problems->push_back(e.what());
     }
   }
   return restored;

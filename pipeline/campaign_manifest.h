@@ -8,7 +8,10 @@
 //   "stages": [{"key", "stage", "stage_version", "key_text", "scenes": [scene index...]}]}
 #pragma once
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "pipeline/plan.h"
@@ -26,10 +29,36 @@ nlohmann::json campaign_manifest(const Recipe& recipe, const Plan& plan,
 void write_campaign_manifest(const store::ContentStore& store, const std::string& campaign,
                              const nlohmann::json& manifest);
 
+// A campaign as its manifest describes it.
+struct StoredCampaign {
+  std::string name;
+  std::string recipe_path;
+  std::string recipe_digest;
+  std::uint64_t seed = 0;
+  Plan plan;  // scenes and the recorded nodes (key, stage, version, key text, scenes)
+  std::vector<std::int64_t> scene_ids;
+};
+
+// The manifest files of the store (campaigns/*.json), in name order.
+std::vector<std::filesystem::path> campaign_manifest_files(const store::ContentStore& store);
+
+// Reads one manifest. Throws std::runtime_error("damaged campaign manifest
+// FILE: what is wrong") if it cannot be read, is not JSON, is of another
+// format or lacks a field.
+StoredCampaign read_campaign_manifest(const std::filesystem::path& file);
+
+// Every key any manifest names. Throws (as read_campaign_manifest) on the
+// first damaged manifest: what a damaged manifest references is unknown, so
+// nothing may be taken as unreferenced.
+std::set<std::string> keys_named_by_manifests(const store::ContentStore& store);
+
 // Rebuilds the index from every campaign manifest and the objects they
-// name. Unreadable manifests and corrupt objects are skipped, not fatal.
+// name. A damaged manifest does not stop the rebuild of the others: its
+// campaign is left out, and one line naming the file and what is wrong is
+// added to `problems`. Corrupt objects are left out (and quarantined).
 // Returns the number of campaigns restored.
-std::size_t rebuild_database(store::ContentStore& store, ResultsDatabase& database);
+std::size_t rebuild_database(store::ContentStore& store, ResultsDatabase& database,
+                             std::vector<std::string>* problems = nullptr);
 
 // Records an object that is in the store (its result.json) for the scenes
 // that use it, as a cache hit.

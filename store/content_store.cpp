@@ -6,6 +6,7 @@
 
 #include "store/atomic_dir.h"
 #include "store/digest.h"
+#include "store/exclusive_file.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -45,6 +46,10 @@ bool verify_object(const fs::path& dir, const std::string& key) {
   }
 }
 
+fs::path object_dir_in(const fs::path& root, const std::string& key) {
+  return root / "objects" / key.substr(0, 2) / key;
+}
+
 }  // namespace
 
 bool is_key(const std::string& text) {
@@ -73,7 +78,13 @@ ContentStore::ContentStore(fs::path root) : root_(std::move(root)) {
 }
 
 fs::path ContentStore::object_dir(const std::string& key) const {
-  return root_ / "objects" / key.substr(0, 2) / key;
+  return object_dir_in(root_, key);
+}
+
+bool holds_valid_object(const fs::path& root, const std::string& key) {
+  const fs::path dir = object_dir_in(root, key);
+  std::error_code ec;
+  return fs::is_directory(dir, ec) && verify_object(dir, key);
 }
 
 fs::path ContentStore::staging_dir(const std::string& key) const {
@@ -103,10 +114,15 @@ LookupResult ContentStore::lookup(const std::string& key) {
 }
 
 fs::path ContentStore::prepare_output(const std::string& key) {
+  // Every level is a real folder: a symbolic link planted as staging/<key>
+  // (or below it) would make the stage, its job file and its checkpoints
+  // write wherever the link points.
+  make_real_directory(root_ / "staging");
+  make_real_directory(staging_dir(key));
   const fs::path out = staging_dir(key) / "out";
-  fs::remove_all(out);  // a previous attempt's partial output is never reused
-  fs::create_directories(out);
-  fs::create_directories(checkpoint_dir(key));
+  fs::remove_all(out);  // a previous attempt's partial output is never reused; a link goes, not its target
+  make_real_directory(out);
+  make_real_directory(checkpoint_dir(key));
   return out;
 }
 

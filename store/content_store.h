@@ -10,6 +10,8 @@
 //   staging/<key>/out/          where a stage writes; renamed into objects/
 //   staging/<key>/checkpoints/  restart files that survive an interrupted run
 //   locks/<key>.lock            held while one process computes <key>
+//   locks/store.lock            held shared by every `ppipe run` for its whole
+//                               life, exclusively by `ppipe gc`
 //   corrupt/<key>.<n>/          objects that failed verification, kept for a look
 //   trash/                      objects being removed by `ppipe gc`
 //   campaigns/<name>.json       the scenes of each campaign (to rebuild the database)
@@ -42,6 +44,10 @@ class ContentStore {
   std::filesystem::path object_dir(const std::string& key) const;
   std::filesystem::path staging_dir(const std::string& key) const;
   std::filesystem::path lock_file(const std::string& key) const;
+  std::filesystem::path store_lock_file() const { return store_lock_file(root_); }
+  static std::filesystem::path store_lock_file(const std::filesystem::path& root) {
+    return root / "locks" / "store.lock";
+  }
   std::filesystem::path database_path() const { return root_ / "results.sqlite"; }
   std::filesystem::path campaigns_dir() const { return root_ / "campaigns"; }
   std::filesystem::path logs_dir() const { return root_ / "logs"; }
@@ -73,6 +79,10 @@ class ContentStore {
  private:
   std::filesystem::path root_;
 };
+
+// Whether the store at `root` holds a valid object for `key`, without
+// changing anything (no quarantine, no folder created): for a dry run.
+bool holds_valid_object(const std::filesystem::path& root, const std::string& key);
 
 // Whether `text` looks like a key (32 lowercase hex digits).
 bool is_key(const std::string& text);

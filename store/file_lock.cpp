@@ -14,7 +14,8 @@ namespace {
 
 int open_lock_file(const std::filesystem::path& lock_file) {
   // O_CLOEXEC: a child must not keep the lock alive after its parent died.
-  int fd = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  // O_NOFOLLOW: a link planted as the lock file is refused, not created through.
+  int fd = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0) {
     throw std::runtime_error("cannot open lock file " + lock_file.string() + ": " +
                              std::strerror(errno));
@@ -46,8 +47,16 @@ FileLock FileLock::try_acquire(const std::filesystem::path& lock_file) {
 }
 
 FileLock FileLock::acquire(const std::filesystem::path& lock_file) {
+  return wait_for(lock_file, LOCK_EX);
+}
+
+FileLock FileLock::acquire_shared(const std::filesystem::path& lock_file) {
+  return wait_for(lock_file, LOCK_SH);
+}
+
+FileLock FileLock::wait_for(const std::filesystem::path& lock_file, int operation) {
   int fd = open_lock_file(lock_file);
-  while (::flock(fd, LOCK_EX) != 0) {
+  while (::flock(fd, operation) != 0) {
     if (errno != EINTR) {
       ::close(fd);
       throw std::runtime_error("cannot lock " + lock_file.string());

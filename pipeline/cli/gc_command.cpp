@@ -3,6 +3,8 @@
 
 #include <set>
 
+#include "pipeline/campaign_manifest.h"
+#include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/workspace.h"
 #include "store/file_lock.h"
@@ -30,9 +32,29 @@ int collect_garbage(const GcArguments& args) {
   if (!fs::exists(fs::path(args.store) / "FORMAT")) {
     throw std::invalid_argument("no store at " + args.store + " (use --store DIR)");
   }
+  // Every `ppipe run` holds this lock shared for its whole life: an object
+  // no campaign references yet may be one a running campaign is about to
+  // use, so nothing is collected while any runs. Taken before the database
+  // is opened, which may rebuild it.
+  store::FileLock store_lock =
+      store::FileLock::try_acquire(store::ContentStore::store_lock_file(args.store));
+  if (!store_lock.locked()) {
+    throw std::runtime_error("a campaign is running on this store (" + args.store +
+                             "); nothing was removed, run gc when it has finished");
+  }
   auto workspace = pipeline::open_workspace(args.store);
-  const auto referenced_list = workspace.database->referenced_keys();
-  const std::set<std::string> referenced(referenced_list.begin(), referenced_list.end());
+  // What the manifests name counts too, and a manifest that cannot be read
+  // stops gc: the database may lack campaigns (a rebuild leaves out a
+  // damaged manifest), and what a damaged manifest references is unknown.
+  std::set<std::string> referenced;
+  try {
+    referenced = pipeline::keys_named_by_manifests(*workspace.store);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string(e.what()) +
+                             "; nothing was removed (repair the manifest, or delete it to give "
+                             "up that campaign's results)");
+  }
+  for (const auto& key : workspace.database->referenced_keys()) referenced.insert(key);
   std::size_t removed = 0;
   std::uintmax_t bytes = 0;
   for (const auto& key : workspace.store->list_objects()) {
@@ -76,6 +98,7 @@ void add_gc_command(CLI::App& app, int& exit_code) {
   command->add_option("--store", args->store, "the store folder")->capture_default_str();
   command->add_flag("--dry-run", args->dry_run, "only list what would be removed");
   command->callback([args, &exit_code] {
+    make_absolute(args->store);
     exit_code = guarded("gc", [&] { return collect_garbage(*args); });
   });
 }
