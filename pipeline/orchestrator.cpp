@@ -1,7 +1,6 @@
 #include "pipeline/orchestrator.h"
 
 #include <fmt/format.h>
-#include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -12,6 +11,7 @@
 
 #include "pipeline/campaign_manifest.h"
 #include "pipeline/interrupt.h"
+#include "pipeline/run_log.h"
 #include "pipeline/stage_key.h"
 #include "pipeline/worker.h"
 #include "store/atomic_dir.h"
@@ -231,20 +231,11 @@ RunSummary Orchestrator::run(const RunOptions& options) {
 
   // What is already there (verified), what the requested outputs need.
   const std::size_t count = plan_.nodes.size();
-  std::vector<bool> present(count), needed(count, false);
+  std::vector<bool> present(count);
   for (std::size_t n = 0; n < count; ++n) {
     present[n] = store_.lookup(plan_.nodes[n].key) == store::LookupResult::Valid;
   }
-  std::set<std::string> requested_stages;
-  for (const auto& output : recipe_.outputs) {
-    requested_stages.insert(registry_.provider_of(output)->spec().name);
-  }
-  for (std::size_t n = count; n-- > 0;) {  // users come after their inputs
-    if (requested_stages.count(plan_.nodes[n].stage)) needed[n] = true;
-    if (needed[n] && !present[n]) {
-      for (const auto& [stage, key] : plan_.nodes[n].inputs) needed[plan_.node_by_key[key]] = true;
-    }
-  }
+  const std::vector<bool> needed = needed_nodes(plan_, recipe_, registry_, present);
   std::vector<bool> recorded(count);
   for (std::size_t n = 0; n < count; ++n) recorded[n] = needed[n] || present[n];
 
@@ -280,7 +271,6 @@ RunSummary Orchestrator::run(const RunOptions& options) {
     }
     schedule.state[n] = NodeState::Waiting;
     ++schedule.total;
-    summary.to_run.push_back(describe(plan_.nodes[n]));
     for (const auto& [stage, key] : plan_.nodes[n].inputs) {
       const std::size_t input = plan_.node_by_key[key];
       schedule.dependents[input].push_back(n);
@@ -290,11 +280,9 @@ RunSummary Orchestrator::run(const RunOptions& options) {
   printer_.info(fmt::format("{}: {} scenes, {} stages: {} cached, {} to run", recipe_.campaign,
                             plan_.scenes.size(), summary.stages, summary.cached,
                             schedule.total));
-  if (options.dry_run || schedule.total == 0) return summary;
+  if (schedule.total == 0) return summary;
 
-  schedule.log = std::make_shared<spdlog::logger>(
-      "ppipe", std::make_shared<spdlog::sinks::basic_file_sink_mt>(
-                   (store_.logs_dir() / "ppipe.log").string()));
+  schedule.log = open_run_log(store_.logs_dir() / "ppipe.log");
   schedule.log->flush_on(spdlog::level::info);
   schedule.log->info("campaign {}: {} stages to run", recipe_.campaign, schedule.total);
   for (std::size_t n = 0; n < count; ++n) {
@@ -343,7 +331,16 @@ RunSummary Orchestrator::run(const RunOptions& options) {
         continue;
       }
       schedule.running[node.key] = {n, std::move(lock), utc_now_iso8601()};
-      start_job(n, schedule);
+      try {
+        start_job(n, schedule);
+      } catch (const std::exception& e) {
+        // E.g. a staging folder that is a planted link: this stage fails,
+        // and says why; nothing was written through it.
+        JobOutcome refused;
+        refused.key = node.key;
+        refused.message = std::string("could not start: ") + e.what();
+        finish_job(refused, schedule, summary, options);
+      }
     }
     if (schedule.running.empty()) {
       if (schedule.stop_starting || (schedule.ready.empty() && blocked.empty())) break;

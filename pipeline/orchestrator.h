@@ -19,8 +19,9 @@
 
 namespace ppipe::pipeline {
 
+// A dry run does not go through the orchestrator, which writes the
+// database and the manifest before anything runs (pipeline/dry_run.h).
 struct RunOptions {
-  bool dry_run = false;
   bool keep_going = false;  // on a failure, run everything that does not depend on it
 };
 
@@ -32,7 +33,6 @@ struct RunSummary {
   std::size_t skipped = 0;  // not run because an input failed
   std::size_t not_started = 0;  // left when the run stopped early
   bool interrupted = false;
-  std::vector<std::string> to_run;  // descriptions, for --dry-run
   // 0 all done, 1 a stage failed, 130 interrupted.
   int exit_code() const;
 };

@@ -265,4 +265,21 @@ Plan make_plan(const Recipe& recipe, const stages::StageRegistry& registry) {
   return plan;
 }
 
+std::vector<bool> needed_nodes(const Plan& plan, const Recipe& recipe,
+                               const stages::StageRegistry& registry,
+                               const std::vector<bool>& present) {
+  std::set<std::string> requested_stages;
+  for (const auto& output : recipe.outputs) {
+    requested_stages.insert(registry.provider_of(output)->spec().name);
+  }
+  std::vector<bool> needed(plan.nodes.size(), false);
+  for (std::size_t n = plan.nodes.size(); n-- > 0;) {  // users come after their inputs
+    if (requested_stages.count(plan.nodes[n].stage)) needed[n] = true;
+    if (needed[n] && !present[n]) {
+      for (const auto& [stage, key] : plan.nodes[n].inputs) needed[plan.node_by_key.at(key)] = true;
+    }
+  }
+  return needed;
+}
+
 }  // namespace ppipe::pipeline

@@ -72,6 +72,13 @@ std::vector<const stages::Stage*> stages_needed(const std::vector<std::string>& 
 
 Plan make_plan(const Recipe& recipe, const stages::StageRegistry& registry);
 
+// Which nodes the recipe's outputs need, given which are `present` (valid
+// in the store): the output stages, and the inputs of every needed node
+// that is not present (a cached result does not need its inputs).
+std::vector<bool> needed_nodes(const Plan& plan, const Recipe& recipe,
+                               const stages::StageRegistry& registry,
+                               const std::vector<bool>& present);
+
 // A stage's seed: from the campaign seed, the replicate, the stage's name
 // and only those swept values that reach the stage (its own parameters and
 // its ancestors'). So adding replicates or sweep values never changes an

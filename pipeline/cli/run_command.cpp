@@ -5,13 +5,16 @@
 #include <chrono>
 #include <thread>
 
+#include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
+#include "pipeline/dry_run.h"
 #include "pipeline/interrupt.h"
 #include "pipeline/local_executor.h"
 #include "pipeline/orchestrator.h"
 #include "pipeline/workspace.h"
 #include "stages/lammps/lammps_stage_runner.h"
 #include "stages/registry.h"
+#include "store/file_lock.h"
 
 namespace ppipe::cli {
 
@@ -36,27 +39,36 @@ std::filesystem::path own_executable() {
   return std::filesystem::path("/proc") / std::to_string(::getpid()) / "exe";
 }
 
+int print_dry_run(const pipeline::Recipe& recipe, const std::filesystem::path& store_dir) {
+  const auto report = pipeline::dry_run(recipe, stages::default_registry(), store_dir);
+  std::printf("%s: %zu scenes, %zu stages: %zu cached, %zu to run\n", recipe.campaign.c_str(),
+              report.scenes, report.stages, report.cached, report.to_run.size());
+  for (const auto& line : report.to_run) std::printf("would run: %s\n", line.c_str());
+  return kExitOk;
+}
+
 int run(const RunArguments& args) {
   const auto started = std::chrono::steady_clock::now();
   // Validate before the store is touched: a bad recipe changes nothing.
   const auto recipe = pipeline::load_recipe(args.recipe, stages::default_registry());
   const std::filesystem::path store_dir = pipeline::store_dir_for(args.recipe, args.store);
+  if (args.dry_run) return print_dry_run(recipe, store_dir);
   auto workspace = pipeline::open_workspace(store_dir);
+  // Held shared until this process ends: `ppipe gc` takes it exclusively,
+  // so it never removes what this campaign is about to use. Waits while a
+  // gc is under way (it is short).
+  const store::FileLock campaign_running =
+      store::FileLock::acquire_shared(workspace.store->store_lock_file());
   const unsigned jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
-  if (!args.dry_run) lammps::pin_lammps_driver(store_dir / "bin");
+  lammps::pin_lammps_driver(store_dir / "bin");
   pipeline::LocalExecutor executor(own_executable(), jobs);
   auto printer = pipeline::StatusPrinter::for_stdout(args.quiet);
   pipeline::install_interrupt_handlers();
   pipeline::Orchestrator orchestrator(recipe, stages::default_registry(), *workspace.store,
                                       *workspace.database, executor, printer);
   pipeline::RunOptions options;
-  options.dry_run = args.dry_run;
   options.keep_going = args.keep_going;
   const auto summary = orchestrator.run(options);
-  if (args.dry_run) {
-    for (const auto& line : summary.to_run) std::printf("would run: %s\n", line.c_str());
-    return kExitOk;
-  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::string line = fmt::format("ppipe: {} ran, {} cached, {} failed", summary.ran,
@@ -82,7 +94,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
   command->add_flag("-k,--keep-going", args->keep_going,
                     "after a failure, run everything that does not depend on it");
   command->add_flag("-q,--quiet", args->quiet, "print failures and the summary only");
-  command->callback([args, &exit_code] { exit_code = guarded("run", [&] { return run(*args); }); });
+  command->callback([args, &exit_code] {
+    make_absolute(args->recipe);
+    make_absolute(args->store);
+    exit_code = guarded("run", [&] { return run(*args); });
+  });
 }
 
 }  // namespace ppipe::cli

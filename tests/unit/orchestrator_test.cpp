@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "pipeline/campaign_manifest.h"
+#include "pipeline/dry_run.h"
 #include "pipeline/in_process_executor.h"
 #include "pipeline/orchestrator.h"
 #include "tests/support/fake_stages.h"
@@ -157,13 +158,23 @@ TEST_F(OrchestratorTest, CorruptObjectIsRecomputedNotUsed) {
   EXPECT_EQ(store.lookup(keys[0]), store::LookupResult::Valid);
 }
 
+// A dry run lists what would run and what is cached, and creates nothing:
+// not even the store folder.
 TEST_F(OrchestratorTest, DryRunRunsNothingAndListsWhatWould) {
-  RunOptions options;
-  options.dry_run = true;
-  const auto summary = run(fake_recipe(), options);
+  auto registry = testing::make_fake_registry(log_);
+  const Recipe recipe = parse_recipe(fake_recipe(), (dir_ / "r.yaml").string(), *registry);
+  const DryRunReport fresh = dry_run(recipe, *registry, dir_ / "store");
+  EXPECT_EQ(fresh.to_run.size(), 5u);
+  EXPECT_EQ(fresh.cached, 0u);
+  EXPECT_FALSE(fs::exists(dir_ / "store"));
+
+  run(fake_recipe("outputs: [first]\n"));
+  started_.clear();
+  const DryRunReport partly = dry_run(recipe, *registry, dir_ / "store");
+  EXPECT_EQ(partly.cached, 1u);  // first
+  EXPECT_EQ(partly.to_run.size(), 4u);
+  EXPECT_EQ(partly.to_run.front().rfind("second (", 0), 0u) << partly.to_run.front();
   EXPECT_TRUE(started_.empty());
-  EXPECT_EQ(summary.to_run.size(), 5u);
-  EXPECT_EQ(count("SELECT COUNT(*) FROM objects"), 0);
 }
 
 TEST_F(OrchestratorTest, DatabaseIsRebuiltFromTheStore) {
