@@ -5,7 +5,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
+#include "pipeline/cli/export_output.h"
 #include "pipeline/workspace.h"
 #include "stages/particle_export.h"
 #include "store/atomic_dir.h"
@@ -70,11 +72,7 @@ int export_particles(const ExportArguments& args) {
                               fmt::format("ppipe {} result {} (units: smallest diameter = {} um)",
                                           args.stage, key, state.length_unit_um));
   }
-  if (args.output.empty() || args.output == "-") {
-    std::cout << text.str();
-  } else {
-    store::write_file_atomic(args.output, text.str());
-  }
+  write_export_output(args.output, workspace.store->root(), text.str());
   return kExitOk;
 }
 
@@ -91,6 +89,8 @@ void add_export_command(CLI::App& app, int& exit_code) {
   command->add_option("-o,--output", args->output, "the file to write (default: standard output)");
   command->add_option("--store", args->store, "the store folder")->capture_default_str();
   command->callback([args, &exit_code] {
+    make_absolute(args->output);
+    make_absolute(args->store);
     exit_code = guarded("export", [&] { return export_particles(*args); });
   });
 }
