@@ -59,7 +59,9 @@ double adhesion_surface_energy(const json& section) {
 
 AdhereStage::AdhereStage() {
   spec_.name = "adhere";
-  spec_.version = 1;
+  // 2: ppipe/jkr runs under `neighbor multi` (was bin); the force sums run
+  // in another order, so trajectories differ at round-off.
+  spec_.version = 2;
   spec_.section = kSection;
   spec_.summary = "JKR adhesion (NVE, fixed cell) until the zero-contact particles have settled";
   spec_.inputs = {"compress"};

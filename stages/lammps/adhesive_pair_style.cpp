@@ -191,6 +191,20 @@ double AdhesivePairStyle::init_one(int i, int j) {
   return 2.0 * max_radius_ + reach;
 }
 
+// The collection an atom belongs to under `neighbor multi`: the first
+// interval whose upper bound (a diameter, lammps_input.cpp) covers this
+// value. The diameter, as the interval bounds are diameters; the reach
+// beyond contact belongs to the pair cut-off below, and adding it here would
+// push the largest spheres past the last bound.
+double AdhesivePairStyle::atom2cut(int i) { return 2.0 * atom->radius[i]; }
+
+// The farthest centre distance at which two spheres of radii r1, r2
+// interact: touching plus the largest tear-off overlap delta_c (thesis
+// Sec. 2.2.1.2), as init_one's cut-off for the largest pair. LAMMPS adds
+// the skin and sizes the stencil between two collections from it, with
+// r1, r2 the collections' largest radii.
+double AdhesivePairStyle::radii2cut(double r1, double r2) { return r1 + r2 + max_reach_; }
+
 void AdhesivePairStyle::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
   double** x = atom->x;

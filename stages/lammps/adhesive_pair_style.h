@@ -29,6 +29,12 @@
 // polydisperse packing needs. The style therefore owns an inner, never
 // computed `gran/hooke` pair whose own init_style makes that request, and
 // reads the list LAMMPS hands to it.
+//
+// Under `neighbor multi` with `collection/interval` and finitecutflag set,
+// LAMMPS sizes the collections' stencils and ghost shells from the outer
+// pair's radii2cut and sorts atoms into collections by its atom2cut, not
+// from init_one: the defaults of both return 0, which left every stencil at
+// the skin alone and the list without pairs. This style supplies both.
 #pragma once
 
 #include "stages/lammps/lammps_headers.h"
@@ -49,6 +55,8 @@ class AdhesivePairStyle : public LAMMPS_NS::Pair {
   void coeff(int narg, char** arg) override;
   void init_style() override;
   double init_one(int i, int j) override;
+  double atom2cut(int i) override;
+  double radii2cut(double r1, double r2) override;
 
  private:
   struct TypeMaterial {

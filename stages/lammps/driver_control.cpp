@@ -63,7 +63,8 @@ json to_json(const DriverControl& c) {
             {"temperature", c.barostat.temperature}}},
           {"neighbor",
            {{"skin", c.neighbor.skin},
-            {"collection_upper_diameters", c.neighbor.collection_upper_diameters}}},
+            {"collection_upper_diameters", c.neighbor.collection_upper_diameters},
+            {"style", c.neighbor.style == NeighborStyle::Multi ? "multi" : "bin"}}},
           {"timestep", to_json(c.timestep)},
           {"exit", to_json(c.exit)},
           {"guards",
@@ -98,6 +99,9 @@ DriverControl driver_control_from_json(const json& j) {
     c.neighbor.skin = n.at("skin").get<double>();
     c.neighbor.collection_upper_diameters =
         n.at("collection_upper_diameters").get<std::vector<double>>();
+    const std::string style = n.at("style").get<std::string>();
+    require(style == "multi" || style == "bin", "neighbor.style must be 'multi' or 'bin'");
+    c.neighbor.style = style == "multi" ? NeighborStyle::Multi : NeighborStyle::Bin;
     c.timestep = timestep_schedule_from_json(j.at("timestep"));
     c.exit = exit_rule_from_json(j.at("exit"));
     c.max_relative_overlap = j.at("guards").at("max_relative_overlap").get<double>();

@@ -18,7 +18,8 @@
 //                           poisson_ratio, restitution, damping_map:
 //                           "tsuji"|"tsuji/exact", surface_energy}
 //   barostat               {enabled, pressure, damping_time, temperature}
-//   neighbor               {skin, collection_upper_diameters: [...]}
+//   neighbor               {skin, collection_upper_diameters: [...],
+//                           style: "multi"|"bin"}
 //   timestep               TimestepSchedule (timestep_schedule.h)
 //   exit                   ExitRule (exit_criteria.h)
 //   guards                 {max_relative_overlap: of the final state,
@@ -51,9 +52,15 @@ struct BarostatSettings {
   double temperature = 1e-5;  // ptemp: the atoms start at rest
 };
 
+// `multi` (collections by size, Appendix B.2) is what the stages run; `bin`
+// (one bin size for all) is kept for comparing the two on the same input
+// (tools/bench/adhesion_neighbor_bench.sh, the tests of ppipe/jkr).
+enum class NeighborStyle { Multi, Bin };
+
 struct NeighborSettings {
   double skin = 0.5;
   std::vector<double> collection_upper_diameters;  // Appendix B.2, ascending
+  NeighborStyle style = NeighborStyle::Multi;
 };
 
 struct DriverControl {

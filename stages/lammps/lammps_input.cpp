@@ -22,17 +22,22 @@ std::string pair_commands(const ContactSettings& c) {
   return adhesive_pair_commands(material_of(c), c.exact_damping_map);
 }
 
-// The project's pair style ppipe/jkr reads the size-based list of an inner
-// gran/hooke pair (adhesive_pair_style.h); under `neighbor multi` this
-// LAMMPS leaves that list without pairs (measured: zero pair forces, the
-// spheres pass through each other), so runs with ppipe/jkr use `neighbor
-// bin`, which for a settled packing costs at most ~20 % (build-notes).
-bool pair_needs_bin_lists(const ContactSettings& c) {
-  return c.model == ContactModel::Jkr || c.exact_damping_map;
+std::string integrator_command(const BarostatSettings& b) {
+  if (!b.enabled) return fmt::format("fix {} all nve/sphere\n", kIntegratorFixId);
+  // Thesis Sec. 3.1 / the thesis authors' scripts: x, y, z at P, the three tilts at 0,
+  // all with the same Pdamp; ptemp because the atoms start at rest (the
+  // barostat's mass, Eq. 2.20, needs a temperature).
+  const std::string p = fmt::format("{0:.17g} {0:.17g} {1:.17g}", b.pressure, b.damping_time);
+  const std::string t = fmt::format("0 0 {:.17g}", b.damping_time);
+  return "fix " + std::string(kIntegratorFixId) + " all nph/sphere x " + p + " y " + p + " z " + p +
+         " xy " + t + " xz " + t + " yz " + t +
+         fmt::format(" nreset 1 pchain 0 ptemp {:.17g}\n", b.temperature);
 }
 
-std::string neighbor_commands(const NeighborSettings& n, const ContactSettings& contact) {
-  if (pair_needs_bin_lists(contact)) {
+}  // namespace
+
+std::string neighbor_commands(const NeighborSettings& n) {
+  if (n.style == NeighborStyle::Bin) {
     return fmt::format(
         "neighbor {:.17g} bin\n"
         "neigh_modify delay 0 every 1 check yes\n",
@@ -51,20 +56,6 @@ std::string neighbor_commands(const NeighborSettings& n, const ContactSettings& 
       n.skin, n.collection_upper_diameters.size(), bounds);
 }
 
-std::string integrator_command(const BarostatSettings& b) {
-  if (!b.enabled) return fmt::format("fix {} all nve/sphere\n", kIntegratorFixId);
-  // Thesis Sec. 3.1 / the thesis authors' scripts: x, y, z at P, the three tilts at 0,
-  // all with the same Pdamp; ptemp because the atoms start at rest (the
-  // barostat's mass, Eq. 2.20, needs a temperature).
-  const std::string p = fmt::format("{0:.17g} {0:.17g} {1:.17g}", b.pressure, b.damping_time);
-  const std::string t = fmt::format("0 0 {:.17g}", b.damping_time);
-  return "fix " + std::string(kIntegratorFixId) + " all nph/sphere x " + p + " y " + p + " z " + p +
-         " xy " + t + " xz " + t + " yz " + t +
-         fmt::format(" nreset 1 pchain 0 ptemp {:.17g}\n", b.temperature);
-}
-
-}  // namespace
-
 std::string fresh_setup_commands(const DriverControl& control) {
   return "units lj\n" + contact_model_prerequisite_commands() + "boundary p p p\n" +
          fmt::format("read_data {}\n", control.start_data.string());
@@ -82,7 +73,7 @@ std::string resume_setup_commands(const std::filesystem::path& restart_file) {
 }
 
 std::string model_commands(const DriverControl& control) {
-  return pair_commands(control.contact) + neighbor_commands(control.neighbor, control.contact) +
+  return pair_commands(control.contact) + neighbor_commands(control.neighbor) +
          integrator_command(control.barostat) +
          // Totals, not per-atom values (lj units normalise by default);
          // lost atoms are counted by the driver, which then says so.

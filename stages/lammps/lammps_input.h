@@ -19,11 +19,14 @@ std::string fresh_setup_commands(const DriverControl& control);
 std::string resume_setup_commands(const std::filesystem::path& restart_file);
 
 // Everything that is not stored in a restart file, for both cases: the
-// pair style, the neighbour lists (multi-level with the collection
-// intervals of Appendix B.2; binned for the project's pair style, which
-// gets no pairs under `neighbor multi`), the integrator (NPH on all six
-// cell degrees of freedom, or NVE), and the thermo output.
+// pair style, the neighbour lists (neighbor_commands), the integrator (NPH
+// on all six cell degrees of freedom, or NVE), and the thermo output.
 std::string model_commands(const DriverControl& control);
+
+// The neighbour lists: multi-level with the collection intervals of
+// Appendix B.2 (the interval bounds are diameters), or one bin size for all
+// when `style` is Bin.
+std::string neighbor_commands(const NeighborSettings& n);
 
 std::string timestep_command(double timestep);
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "stages/lammps/contact_model_commands.h"
+#include "stages/lammps/lammps_input.h"
 
 namespace ppipe::lammps {
 
@@ -29,12 +30,13 @@ TwoSphereScene::TwoSphereScene(const TwoSphereSetup& setup) : setup_(setup) {
                   -half_box, half_box, setup.two_types ? 2 : 1, setup.two_types ? 2 : 1,
                   2.0 * radius_sum(), setup.diameter_1, setup.diameter_2, setup.density));
   session_.commands(setup.pair_commands);
-  session_.commands(
-      fmt::format("neighbor {:.17g} bin\n"
-                  "neigh_modify delay 0 every 1 check yes\n"
-                  "timestep {:.17g}\n"
-                  "thermo 0\n",
-                  setup.neighbor_skin, setup.timestep));
+  NeighborSettings neighbor;
+  neighbor.skin = setup.neighbor_skin;
+  neighbor.style = setup.neighbor_style;
+  neighbor.collection_upper_diameters = {std::min(setup.diameter_1, setup.diameter_2)};
+  if (setup.diameter_1 != setup.diameter_2) neighbor.collection_upper_diameters.push_back(d_max);
+  session_.commands(neighbor_commands(neighbor) +
+                    fmt::format("timestep {:.17g}\nthermo 0\n", setup.timestep));
 }
 
 double TwoSphereScene::radius_sum() const { return 0.5 * (setup_.diameter_1 + setup_.diameter_2); }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "stages/lammps/driver_control.h"
 #include "stages/lammps/lammps_session.h"
 
 namespace ppipe::lammps {
@@ -20,6 +21,8 @@ struct TwoSphereSetup {
   // Put sphere 2 in atom type 2 (to exercise cross-type coefficients).
   bool two_types = false;
   double neighbor_skin = 0.3;
+  // Multi as the stages run it, with one collection per distinct diameter.
+  NeighborStyle neighbor_style = NeighborStyle::Multi;
   double timestep = 1e-3;
 };
 

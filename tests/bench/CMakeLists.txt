@@ -9,3 +9,9 @@ target_link_libraries(analysis_bench PRIVATE ppipe_stages)
 
 add_executable(lmpm_bench lmpm_bench.cpp)
 target_link_libraries(lmpm_bench PRIVATE ppipe_physics)
+
+# Adhesion under neighbor multi and bin (tools/bench/adhesion_neighbor_bench.sh);
+# the test scenes' header wants the ppipe path, which it does not use here.
+add_executable(adhesion_bench adhesion_bench.cpp)
+target_link_libraries(adhesion_bench PRIVATE ppipe_stages)
+target_compile_definitions(adhesion_bench PRIVATE PPIPE_BINARY="$<TARGET_FILE:ppipe>")

@@ -34,6 +34,10 @@ TEST(DriverControl, RoundTripThroughJson) {
   const DriverControl back = driver_control_from_json(to_json(c));
   EXPECT_EQ(to_json(back), to_json(c));
   EXPECT_EQ(back.neighbor.collection_upper_diameters[1], 3.25);
+  EXPECT_EQ(back.neighbor.style, NeighborStyle::Multi);
+  DriverControl binned = c;
+  binned.neighbor.style = NeighborStyle::Bin;
+  EXPECT_EQ(driver_control_from_json(to_json(binned)).neighbor.style, NeighborStyle::Bin);
   EXPECT_EQ(back.timestep.initial_steps, 100000);
   EXPECT_TRUE(back.barostat.enabled);
 }
@@ -50,6 +54,9 @@ TEST(DriverControl, RejectsIntervalsThatAreNotMultiplesOfTheCheckInterval) {
   EXPECT_THROW(driver_control_from_json(j), std::runtime_error);
   j = to_json(sample_control());
   j.erase("neighbor");
+  EXPECT_THROW(driver_control_from_json(j), std::runtime_error);
+  j = to_json(sample_control());
+  j["neighbor"]["style"] = "nsq";
   EXPECT_THROW(driver_control_from_json(j), std::runtime_error);
 }
 

@@ -1,8 +1,9 @@
 // The driver ppipe-lammps on a 200-particle bidisperse scene, started as the
 // stages start it (lammps_stage_runner.h): compression reaches its exit
 // rule in a jammed state, adhesion on that output sticks the zero-contact
-// particles, a killed run continues from its checkpoint, an unstable
-// timestep is physically invalid, and two MPI ranks work.
+// particles (under either neighbour-list style), a killed run continues
+// from its checkpoint, an unstable timestep is physically invalid, and two
+// MPI ranks work.
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <sys/wait.h>
@@ -23,6 +24,7 @@
 #include "stages/stage.h"
 #include "store/hdf5_artifact.h"
 #include "tests/lammps/lammps_scene_support.h"
+#include "tests/lammps/neighbor_style_param.h"
 #include "tests/support/temp_dir.h"
 
 namespace ppipe::lammps {
@@ -93,6 +95,7 @@ TEST_F(CompressedScene, CompressionReachesItsExitRuleJammed) {
       0.0);  // the tilts moved: all six degrees of freedom are free
 }
 
+// The same adhesion, from the same start, once per neighbour-list style.
 TEST_F(CompressedScene, AdhesionSticksTheZeroContactParticles) {
   const RunFinalState compressed = read_run_final_state(dir_->path() / kRunFileName);
   // The adhere stage's release (Sec. 3.1) with the thesis surface energy.
@@ -105,45 +108,53 @@ TEST_F(CompressedScene, AdhesionSticksTheZeroContactParticles) {
       velocities, compressed.contact_counts, physics::adhesion_release_speed(gamma, r_max, 2.5, 10),
       physics::ReleaseScaling::EachParticle, stream);
   ASSERT_GT(released, 20u);
-
-  testing::TempDir adhesion;
-  DataFileState start;
-  start.positions = compressed.positions;
-  start.images = compressed.images;
-  start.velocities = velocities;
-  start.diameters = compressed.diameters;
-  for (std::size_t i = 0; i < start.size(); ++i) start.types.push_back(1);
-  start.box_h = compressed.box_h;
-  start.box_origin = compressed.box_origin;
-  write_lammps_data_file(adhesion / "start.data", start, "adhesion test");
-  DriverControl c = scenes::compression_control(adhesion.path(), collection_upper_);
-  c.phase = "adhere";
-  c.run_identity = "test-adhere";
-  c.atom_types = 1;
-  c.barostat.enabled = false;
-  c.contact.model = ContactModel::Jkr;
-  c.contact.surface_energy = gamma;
-  c.timestep.initial_steps = 0;
-  c.timestep.initial_max_speed = 0.0;
-  c.timestep.update_interval = 0;
-  c.max_relative_overlap = 3e-2;
-  c.exit = {{{Criterion::ZeroContactFraction, 0.01},
-             {Criterion::RattlerFractionChange, 0.01},
-             {Criterion::CoordinationChange, 0.01}},
-            Combination::All};
-  const json s = run_lammps_driver(c, 1, quiet);
-  const TimeSeriesRow last = time_series_row_from_json(s.at("final"));
   const double before = static_cast<double>(std::count(compressed.contact_counts.begin(),
                                                        compressed.contact_counts.end(), 0)) /
                         200.0;
   RecordProperty("zero_contact_before", std::to_string(before));
-  RecordProperty("zero_contact_after", std::to_string(last.zero_contact_fraction));
   EXPECT_GT(before, 0.2);
-  EXPECT_LT(last.zero_contact_fraction, 0.01);
-  EXPECT_LT(last.max_relative_overlap, 3e-2);
-  EXPECT_FALSE(s.at("exit_criteria").get<std::string>().empty());
-  // The cell does not move without the barostat.
-  for (int k = 0; k < 9; ++k) EXPECT_EQ(last.box_h[k], compressed.box_h[k]);
+
+  for (const NeighborStyle style : {NeighborStyle::Multi, NeighborStyle::Bin}) {
+    const std::string name = neighbor_style_name(style);
+    SCOPED_TRACE("neighbor " + name);
+    testing::TempDir adhesion;
+    DataFileState start;
+    start.positions = compressed.positions;
+    start.images = compressed.images;
+    start.velocities = velocities;
+    start.diameters = compressed.diameters;
+    for (std::size_t i = 0; i < start.size(); ++i) start.types.push_back(1);
+    start.box_h = compressed.box_h;
+    start.box_origin = compressed.box_origin;
+    write_lammps_data_file(adhesion / "start.data", start, "adhesion test");
+    DriverControl c = scenes::compression_control(adhesion.path(), collection_upper_);
+    c.phase = "adhere";
+    c.run_identity = "test-adhere";
+    c.atom_types = 1;
+    c.barostat.enabled = false;
+    c.neighbor.style = style;
+    c.contact.model = ContactModel::Jkr;
+    c.contact.surface_energy = gamma;
+    c.timestep.initial_steps = 0;
+    c.timestep.initial_max_speed = 0.0;
+    c.timestep.update_interval = 0;
+    c.max_relative_overlap = 3e-2;
+    c.exit = {{{Criterion::ZeroContactFraction, 0.01},
+               {Criterion::RattlerFractionChange, 0.01},
+               {Criterion::CoordinationChange, 0.01}},
+              Combination::All};
+    const json s = run_lammps_driver(c, 1, quiet);
+    const TimeSeriesRow last = time_series_row_from_json(s.at("final"));
+    RecordProperty("zero_contact_after_" + name, std::to_string(last.zero_contact_fraction));
+    RecordProperty("steps_" + name, std::to_string(s.at("steps").get<long>()));
+    RecordProperty("atom_steps_per_second_" + name,
+                   std::to_string(s.at("atom_steps_per_second").get<double>()));
+    EXPECT_LT(last.zero_contact_fraction, 0.01);
+    EXPECT_LT(last.max_relative_overlap, 3e-2);
+    EXPECT_FALSE(s.at("exit_criteria").get<std::string>().empty());
+    // The cell does not move without the barostat.
+    for (int k = 0; k < 9; ++k) EXPECT_EQ(last.box_h[k], compressed.box_h[k]);
+  }
 }
 
 TEST(DriverRun, KilledRunContinuesFromItsNewestCheckpoint) {

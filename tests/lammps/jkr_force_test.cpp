@@ -1,7 +1,8 @@
 // The JKR force-overlap relation of the installed LAMMPS and of the
 // project's ppipe/jkr against thesis Eqs. 2.11-2.12: sphere 2 approaches to
 // an overlap of delta_c/2, then retracts past -delta_c, slowly and without
-// damping (e = 1), while the force is sampled.
+// damping (e = 1), while the force is sampled. The project's model runs
+// under both neighbour-list styles.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "stages/lammps/lammps_input.h"
 #include "stages/lammps/two_sphere_scene.h"
 #include "stages/physics/contact_mechanics.h"
+#include "tests/lammps/neighbor_style_param.h"
 #include "tests/support/temp_dir.h"
 
 namespace ppipe::lammps {
@@ -30,9 +32,11 @@ struct SweepResult {
   double most_tensile_force = 0.0;
 };
 
-SweepResult approach_and_retract(const std::string& pair_commands) {
+SweepResult approach_and_retract(const std::string& pair_commands,
+                                 NeighborStyle style = NeighborStyle::Multi) {
   TwoSphereSetup setup;
   setup.pair_commands = pair_commands;
+  setup.neighbor_style = style;
   setup.timestep = 0.01;
   TwoSphereScene scene(setup);
   const double dc = physics::jkr_critical_overlap(kUnitSpheres);
@@ -87,8 +91,10 @@ TEST(InstalledJkr, ReleasesAtTheLargestTensionInsteadOfMinusDeltaC) {
   EXPECT_GT(worst_deviation(r.retract, -dc, r.release_overlap - 1e-4), 0.5);
 }
 
-TEST(AdhesiveModel, FollowsJkrOnApproachAndRetractionToMinusDeltaC) {
-  const SweepResult r = approach_and_retract(adhesive_pair_commands(kElasticAdhesive));
+class AdhesiveModel : public ::testing::TestWithParam<NeighborStyle> {};
+
+TEST_P(AdhesiveModel, FollowsJkrOnApproachAndRetractionToMinusDeltaC) {
+  const SweepResult r = approach_and_retract(adhesive_pair_commands(kElasticAdhesive), GetParam());
   const double dc = physics::jkr_critical_overlap(kUnitSpheres);
   const double fc = physics::jkr_pull_off_force(kUnitSpheres);
   for (const auto& s : r.approach) {
@@ -111,8 +117,9 @@ TEST(AdhesiveModel, FollowsJkrOnApproachAndRetractionToMinusDeltaC) {
   EXPECT_NEAR(r.most_tensile_force / fc, -1.0, 1e-4);
 }
 
-TEST(AdhesiveModel, UnlikeSpheresUseTheirEffectiveRadius) {
+TEST_P(AdhesiveModel, UnlikeSpheresUseTheirEffectiveRadius) {
   TwoSphereSetup setup;
+  setup.neighbor_style = GetParam();
   setup.diameter_2 = 4.0;
   setup.two_types = true;
   setup.pair_commands = adhesive_pair_commands(kElasticAdhesive);
@@ -129,13 +136,14 @@ TEST(AdhesiveModel, UnlikeSpheresUseTheirEffectiveRadius) {
 // fresh instance read from the restart file written there, with the pair
 // style set again as a resume does, must give the same force. Without the
 // memory the pair would be apart (force 0) until it touched again.
-TEST(AdhesiveModel, TensileContactsSurviveARestart) {
+TEST_P(AdhesiveModel, TensileContactsSurviveARestart) {
   testing::TempDir dir;
   const std::filesystem::path restart = dir / "bonded.restart";
   const double dc = physics::jkr_critical_overlap(kUnitSpheres);
   double before = 0.0;
   {
     TwoSphereSetup setup;
+    setup.neighbor_style = GetParam();
     setup.pair_commands = adhesive_pair_commands(kElasticAdhesive);
     setup.timestep = 0.01;
     TwoSphereScene scene(setup);
@@ -146,14 +154,20 @@ TEST(AdhesiveModel, TensileContactsSurviveARestart) {
   }
   ASSERT_LT(before, -0.5 * physics::jkr_pull_off_force(kUnitSpheres));  // held in tension
 
+  NeighborSettings neighbor;
+  neighbor.skin = 0.3;
+  neighbor.collection_upper_diameters = {1.0};
+  neighbor.style = GetParam();
   LammpsSession resumed;
   resumed.commands(resume_setup_commands(restart));
-  resumed.commands(adhesive_pair_commands(kElasticAdhesive) +
-                   "neighbor 0.3 bin\nneigh_modify delay 0 every 1 check yes\n"
+  resumed.commands(adhesive_pair_commands(kElasticAdhesive) + neighbor_commands(neighbor) +
                    "timestep 0.01\nthermo 0\nrun 0\n");
   const double after = 0.5 * (resumed.force(2)[0] - resumed.force(1)[0]);
   EXPECT_NEAR(after, before, 1e-9 * std::abs(before));
 }
+
+INSTANTIATE_TEST_SUITE_P(NeighborStyles, AdhesiveModel, both_neighbor_styles(),
+                         neighbor_style_test_name);
 
 }  // namespace
 }  // namespace ppipe::lammps

@@ -1,7 +1,8 @@
 // Stick and rebound of a head-on collision of two unit spheres (thesis
 // Appendix A.1-A.2). Without damping the JKR first-contact loss W decides:
 // below v_s = sqrt(2 W / m*) the spheres stay together, above it they part
-// with v_out^2 = v^2 - v_s^2.
+// with v_out^2 = v^2 - v_s^2. The project's model runs under both
+// neighbour-list styles.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "stages/lammps/contact_model_commands.h"
 #include "stages/lammps/two_sphere_scene.h"
 #include "stages/physics/contact_mechanics.h"
+#include "tests/lammps/neighbor_style_param.h"
 
 namespace ppipe::lammps {
 namespace {
@@ -24,9 +26,11 @@ const double kMassStar =
     physics::effective_mass(physics::sphere_mass(1, 1), physics::sphere_mass(1, 1));
 const double kStickingVelocity = physics::jkr_sticking_velocity(kUnitSpheres, kMassStar);
 
-CollisionOutcome collide_at(const std::string& pair_commands, double speed_over_vs) {
+CollisionOutcome collide_at(const std::string& pair_commands, double speed_over_vs,
+                            NeighborStyle style = NeighborStyle::Multi) {
   TwoSphereSetup setup;
   setup.pair_commands = pair_commands;
+  setup.neighbor_style = style;
   setup.timestep = 0.005;  // a collision near v_s lasts ~ 8 time units
   TwoSphereScene scene(setup);
   const double release = physics::jkr_critical_overlap(kUnitSpheres) * (1.0 + 1e-6);
@@ -37,11 +41,13 @@ ContactMaterial material(double restitution) {
   return ContactMaterial{5.0, 0.0, restitution, kGamma};
 }
 
-TEST(AdhesiveModelStickRebound, UndampedSticksBelowAndReboundsAboveTheStickingVelocity) {
+class AdhesiveModelStickRebound : public ::testing::TestWithParam<NeighborStyle> {};
+
+TEST_P(AdhesiveModelStickRebound, UndampedSticksBelowAndReboundsAboveTheStickingVelocity) {
   const std::string commands = adhesive_pair_commands(material(1.0));
-  EXPECT_TRUE(collide_at(commands, 0.9).stuck);
+  EXPECT_TRUE(collide_at(commands, 0.9, GetParam()).stuck);
   for (double ratio : {1.25, 2.0, 5.0}) {
-    const CollisionOutcome out = collide_at(commands, ratio);
+    const CollisionOutcome out = collide_at(commands, ratio, GetParam());
     ASSERT_FALSE(out.stuck) << ratio;
     const double expected = std::sqrt(1.0 - 1.0 / (ratio * ratio));
     RecordProperty("v_out_over_v_in_at_" + std::to_string(ratio),
@@ -64,14 +70,17 @@ TEST(InstalledJkrStickRebound, ReboundsBelowTheJkrStickingVelocity) {
 // to W (Appendix A.2): two unit spheres then stick below 13.4 v_s (measured
 // by bisection; 11.3 v_s with the installed JKR), so they still stick at
 // the thesis's 10 v_s and part at 20 v_s, with e = 0.10.
-TEST(AdhesiveModelStickRebound, DampingRaisesTheStickingVelocity) {
+TEST_P(AdhesiveModelStickRebound, DampingRaisesTheStickingVelocity) {
   const std::string commands = adhesive_pair_commands(material(0.1));
-  EXPECT_TRUE(collide_at(commands, 10.0).stuck);
-  const CollisionOutcome fast = collide_at(commands, 20.0);
+  EXPECT_TRUE(collide_at(commands, 10.0, GetParam()).stuck);
+  const CollisionOutcome fast = collide_at(commands, 20.0, GetParam());
   ASSERT_FALSE(fast.stuck);
   RecordProperty("restitution_at_20_v_s", std::to_string(fast.restitution()));
   EXPECT_NEAR(fast.restitution(), 0.104, 0.01);
 }
+
+INSTANTIATE_TEST_SUITE_P(NeighborStyles, AdhesiveModelStickRebound, both_neighbor_styles(),
+                         neighbor_style_test_name);
 
 }  // namespace
 }  // namespace ppipe::lammps
