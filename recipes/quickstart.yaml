@@ -1,9 +1,11 @@
 # A small three-component blend (57 to 98 particles per scene) that runs
 # every stage end to end in 15-30 seconds on a two-core machine: an API, a
 # filler and a lubricant (after thesis Table E.1, with narrower size ratios
-# so that the scenes stay small). The compression checks its exit
-# criteria more often than the thesis protocol (every 5000 steps instead
-# of 25 000) so that these small scenes stop soon after they have jammed.
+# so that the scenes stay small). Compression and adhesion use the fast
+# protocol (docs/lammps-stages.md, "Protocols"); the compression's exit rule
+# is ten times tighter than the thesis's, because with C < 0.01 a packing
+# of under a hundred particles can pass in a fluctuation before it has
+# jammed.
 campaign: quickstart
 description: three-component blend, two initial packing fractions, three replicates
 seed: 20231
@@ -20,17 +22,13 @@ placement:
   phi0: 0.05
 
 compression:
-  check_interval: 5000
-  initial_steps: 20000
-  timestep_update_interval: 5000
-  checkpoint_interval: 20000
+  protocol: fast
   cundall_tolerance: 0.001
   pressure_ratio_tolerance: 0.0001
   max_steps: 1000000
 
 adhesion:
-  check_interval: 5000
-  checkpoint_interval: 20000
+  protocol: fast
 
 sweep:
   replicates: 3

@@ -60,6 +60,9 @@ double adhesion_surface_energy(const json& section) {
 
 AdhereStage::AdhereStage() {
   spec_.name = "adhere";
+  // 2: every run passes through its own checkpoints (bit-identical resume);
+  // ppipe/jkr runs under `neighbor multi` (was bin), so the force sums run in
+  // another order and trajectories differ at round-off.
   spec_.version = 2;
   spec_.section = kSection;
   spec_.summary = "JKR adhesion (NVE, fixed cell) until the zero-contact particles have settled";

@@ -22,17 +22,10 @@ std::string pair_commands(const ContactSettings& c) {
   return adhesive_pair_commands(material_of(c), c.exact_damping_map);
 }
 
-// The project's pair style ppipe/jkr reads the size-based list of an inner
-// gran/hooke pair (adhesive_pair_style.h); under `neighbor multi` this
-// LAMMPS leaves that list without pairs (measured: zero pair forces, the
-// spheres pass through each other), so runs with ppipe/jkr use `neighbor
-// bin`, which for a settled packing costs at most ~20 % (build-notes).
-bool pair_needs_bin_lists(const ContactSettings& c) {
-  return c.model == ContactModel::Jkr || c.exact_damping_map;
-}
+}  // namespace
 
-std::string neighbor_commands(const NeighborSettings& n, const ContactSettings& contact) {
-  if (pair_needs_bin_lists(contact)) {
+std::string neighbor_commands(const NeighborSettings& n) {
+  if (n.style == NeighborStyle::Bin) {
     return fmt::format(
         "neighbor {:.17g} bin\n"
         "neigh_modify delay 0 every 1 check yes\n",
@@ -51,8 +44,6 @@ std::string neighbor_commands(const NeighborSettings& n, const ContactSettings& 
       n.skin, n.collection_upper_diameters.size(), bounds);
 }
 
-}  // namespace
-
 std::string integrator_command(const BarostatSettings& b) {
   if (!b.enabled) return fmt::format("fix {} all nve/sphere\n", kIntegratorFixId);
   // Thesis Sec. 3.1 / the thesis authors' scripts: x, y, z at P, the three tilts at 0,
@@ -67,7 +58,6 @@ std::string integrator_command(const BarostatSettings& b) {
          // cell about the jammed volume that the contacts alone damp slowly.
          (b.drag > 0 ? fmt::format(" drag {:.17g}\n", b.drag) : std::string("\n"));
 }
-
 
 std::string fresh_setup_commands(const DriverControl& control) {
   return "units lj\n" + contact_model_prerequisite_commands() + "boundary p p p\n" +
@@ -86,7 +76,7 @@ std::string resume_setup_commands(const std::filesystem::path& restart_file) {
 }
 
 std::string model_commands(const DriverControl& control) {
-  return pair_commands(control.contact) + neighbor_commands(control.neighbor, control.contact) +
+  return pair_commands(control.contact) + neighbor_commands(control.neighbor) +
          integrator_command(control.barostat) +
          // Totals, not per-atom values (lj units normalise by default);
          // lost atoms are counted by the driver, which then says so.

@@ -14,3 +14,9 @@ target_link_libraries(lmpm_bench PRIVATE ppipe_physics)
 # protocols, from the benchmark store's database.
 add_executable(protocol_table protocol_table.cpp)
 target_link_libraries(protocol_table PRIVATE ppipe_pipeline ppipe_physics)
+
+# Adhesion under neighbor multi and bin (tools/bench/adhesion_neighbor_bench.sh);
+# the test scenes' header wants the ppipe path, which it does not use here.
+add_executable(adhesion_bench adhesion_bench.cpp)
+target_link_libraries(adhesion_bench PRIVATE ppipe_stages)
+target_compile_definitions(adhesion_bench PRIVATE PPIPE_BINARY="$<TARGET_FILE:ppipe>")
