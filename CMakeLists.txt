@@ -9,6 +9,23 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer for every target
+# (tools/test.sh runs the unit, physics and geometry suites with them); any
+# finding ends the test that made it.
+option(PPIPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(PPIPE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# The recipe reader's fuzz target (tests/fuzz, clang's libFuzzer):
+# tools/bench/fuzz_recipe.sh configures a clang build with it.
+option(PPIPE_FUZZ "Build the libFuzzer target of the recipe reader (clang)" OFF)
+if(PPIPE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Every dependency is a Debian 12 package; docs/building.md says which.
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)

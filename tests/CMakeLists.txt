@@ -30,3 +30,6 @@ ppipe_test_folder(lammps ppipe_lammps)
 ppipe_test_folder(unit ppipe_pipeline ppipe_stages ppipe_store ppipe_physics)
 ppipe_test_folder(scenario ppipe_pipeline)
 add_subdirectory(bench)   # benchmark programs (tools/bench/ runs them); not tests
+if(PPIPE_FUZZ)
+  add_subdirectory(fuzz)  # the recipe reader's fuzz target (tools/bench/fuzz_recipe.sh)
+endif()

@@ -11,6 +11,9 @@ packages=(
   libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libcli11-dev
   nlohmann-json3-dev libxxhash-dev libeigen3-dev
 )
+# The fuzz target of the recipe reader needs clang and its libFuzzer
+# (tools/bench/fuzz_recipe.sh); the rest of the project builds with gcc.
+if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libfuzzer-14-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

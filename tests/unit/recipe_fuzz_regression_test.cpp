@@ -1,0 +1,57 @@
+// The fuzz target's contract (tests/fuzz/recipe_fuzzer.cpp) on the seed
+// corpus and on every input the fuzzer ever found to break it
+// (tests/fuzz/regressions): the reader answers with a recipe or one
+// RecipeError, never another exception.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "pipeline/plan.h"
+#include "pipeline/recipe.h"
+#include "stages/registry.h"
+
+namespace ppipe::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+enum class Answer { Recipe, RecipeError };
+
+Answer read_as_recipe(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    const Recipe recipe = parse_recipe(text.str(), file.filename().string(),
+                                       stages::default_registry());
+    if (sweep_points(recipe.sweep).size() * recipe.sweep.replicates <= 64) {
+      (void)make_plan(recipe, stages::default_registry());
+    }
+    return Answer::Recipe;
+  } catch (const RecipeError&) {
+    return Answer::RecipeError;
+  }
+}
+
+TEST(RecipeFuzzRegression, TheSeedCorpusParses) {
+  const fs::path corpus = fs::path(PPIPE_SOURCE_DIR) / "tests/fuzz/corpus";
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(corpus)) {
+    ++files;
+    EXPECT_EQ(read_as_recipe(entry.path()), Answer::Recipe) << entry.path();
+  }
+  EXPECT_GE(files, 4);
+}
+
+TEST(RecipeFuzzRegression, EveryFoundInputGetsARecipeOrOneRecipeError) {
+  const fs::path found = fs::path(PPIPE_SOURCE_DIR) / "tests/fuzz/regressions";
+  for (const auto& entry : fs::directory_iterator(found)) {
+    if (entry.path().extension() == ".md") continue;
+    EXPECT_NO_THROW(read_as_recipe(entry.path())) << entry.path();
+  }
+}
+
+}  // namespace
+}  // namespace ppipe::pipeline
