@@ -61,7 +61,9 @@ AdhereStage::AdhereStage() {
   spec_.name = "adhere";
   // 2: ppipe/jkr runs under `neighbor multi` (was bin); the force sums run
   // in another order, so trajectories differ at round-off.
-  spec_.version = 2;
+  // 3: ppipe/jkr's contact radius in closed form (was a Newton iteration);
+  // forces differ at round-off (~1e-15, up to ~1e-12 near tear-off).
+  spec_.version = 3;
   spec_.section = kSection;
   spec_.summary = "JKR adhesion (NVE, fixed cell) until the zero-contact particles have settled";
   spec_.inputs = {"compress"};

@@ -9,6 +9,7 @@
 #include "stages/lammps/adhesive_contact_fix.h"
 #include "stages/lammps/lammps_headers.h"
 #include "stages/physics/contact_mechanics.h"
+#include "stages/physics/jkr_closed_form.h"
 
 namespace ppipe::lammps {
 
@@ -45,6 +46,7 @@ AdhesivePairStyle::~AdhesivePairStyle() {
     memory->destroy(effective_modulus_);
     memory->destroy(damping_factor_);
     memory->destroy(surface_energy_);
+    memory->destroy(adhesion_root_);
     delete[] type_material_;
   }
 }
@@ -59,6 +61,7 @@ void AdhesivePairStyle::allocate() {
   memory->create(effective_modulus_, n, n, "pair:effective_modulus");
   memory->create(damping_factor_, n, n, "pair:damping_factor");
   memory->create(surface_energy_, n, n, "pair:surface_energy");
+  memory->create(adhesion_root_, n, n, "pair:adhesion_root");
   type_material_ = new TypeMaterial[n];
 }
 
@@ -178,6 +181,8 @@ double AdhesivePairStyle::init_one(int i, int j) {
   effective_modulus_[j][i] = effective_modulus_[i][j];
   damping_factor_[j][i] = damping_factor_[i][j];
   surface_energy_[j][i] = surface_energy_[i][j];
+  adhesion_root_[i][j] = adhesion_root_[j][i] =
+      physics::jkr_adhesion_root(surface_energy_[i][j], effective_modulus_[i][j]);
 
   // delta_c grows with R*^(1/3): the two largest spheres reach farthest.
   const physics::JkrContact largest{surface_energy_[i][j], 0.5 * max_radius_,
@@ -205,6 +210,12 @@ double AdhesivePairStyle::atom2cut(int i) { return 2.0 * atom->radius[i]; }
 // r1, r2 the collections' largest radii.
 double AdhesivePairStyle::radii2cut(double r1, double r2) { return r1 + r2 + max_reach_; }
 
+// Per pair, cheapest test first: pairs beyond the reach of any contact, and
+// pairs apart that were not in contact, are dropped on the squared distance
+// alone. The contact radius, the one costly step, comes from the closed form
+// of physics/jkr_closed_form.h (one cube root) rather than from
+// physics::jkr_contact_radius's Newton iteration, which it matches to
+// round-off.
 void AdhesivePairStyle::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
   double** x = atom->x;
@@ -220,11 +231,17 @@ void AdhesivePairStyle::compute(int eflag, int vflag) {
   for (int ii = 0; ii < pairs->inum; ++ii) {
     const int i = pairs->ilist[ii];
     const int* neighbours = pairs->firstneigh[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double radius_i = radius[i];
+    const int itype = type[i];
+    // Atom i's force is summed in registers and added once after its
+    // neighbours, rather than read and written back in memory per pair.
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0;
     for (int jj = 0; jj < pairs->numneigh[i]; ++jj) {
       const int j = neighbours[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
-      const double radsum = radius[i] + radius[j];
+      const double radsum = radius_i + radius[j];
       const bool was_in_contact = contacts_->in_contact(i, tag[j]);
       if (rsq >= (radsum + max_reach_) * (radsum + max_reach_)) {
         if (was_in_contact) {
@@ -233,37 +250,44 @@ void AdhesivePairStyle::compute(int eflag, int vflag) {
         }
         continue;
       }
-      const int itype = type[i], jtype = type[j];
-      const physics::JkrContact contact{surface_energy_[itype][jtype],
-                                        physics::effective_radius(radius[i], radius[j]),
-                                        effective_modulus_[itype][jtype]};
+      // Apart and not in contact: no force, nothing to record.
+      if (!was_in_contact && rsq > radsum * radsum) continue;
+      const int jtype = type[j];
+      const double g = adhesion_root_[itype][jtype];
+      const double modulus = effective_modulus_[itype][jtype];
+      const double r_eff = radius_i * radius[j] / radsum;  // 1/R* = 1/R_i + 1/R_j
       const double r = std::sqrt(rsq);
       const double overlap = radsum - r;
       // Hysteresis (Fig. 2.1): a contact forms at overlap 0 on approach and,
       // once formed, holds down to the tear-off overlap -delta_c.
       const bool in_contact =
-          overlap >= 0.0 || (was_in_contact && overlap > -physics::jkr_critical_overlap(contact));
+          overlap >= 0.0 || (was_in_contact && physics::jkr_contact_holds(g, r_eff, overlap));
       if (in_contact != was_in_contact) {
         contacts_->set_contact(i, tag[j], in_contact);
         if (j < nlocal) contacts_->set_contact(j, tag[i], in_contact);
       }
       if (!in_contact) continue;
 
-      const double contact_radius = physics::jkr_contact_radius(contact, overlap);
-      const double elastic = physics::jkr_force_from_contact_radius(contact, contact_radius);
-      const double nx = dx / r, ny = dy / r, nz = dz / r;  // from j to i
+      const double root_radius = physics::jkr_root_contact_radius(g, r_eff, overlap);
+      const double elastic =
+          physics::jkr_force_from_root_contact_radius(g, r_eff, modulus, root_radius);
+      const double inverse_r = 1.0 / r;
+      const double nx = dx * inverse_r, ny = dy * inverse_r, nz = dz * inverse_r;  // j to i
       // Normal relative velocity, positive when the spheres separate.
       const double separating_speed =
           (v[i][0] - v[j][0]) * nx + (v[i][1] - v[j][1]) * ny + (v[i][2] - v[j][2]) * nz;
-      const double m_eff = physics::effective_mass(rmass[i], rmass[j]);
-      const double eta = physics::tsuji_damping_coefficient(
-          damping_factor_[itype][jtype], m_eff, contact.effective_modulus, contact_radius);
+      const double m_eff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);  // 1/m* = 1/m_i + 1/m_j
+      // Eq. 2.8, as physics::tsuji_damping_coefficient: eta_n = alpha sqrt(4/3 m* E* a),
+      // with sqrt(a) the root just found, so that this square root does not
+      // wait for it.
+      const double eta =
+          damping_factor_[itype][jtype] * std::sqrt(4.0 / 3.0 * m_eff * modulus) * root_radius;
       const double normal_force = elastic - eta * separating_speed;  // > 0 pushes apart
 
       const double fx = normal_force * nx, fy = normal_force * ny, fz = normal_force * nz;
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
       // newton off: a ghost's owner computes this pair for its own atom.
       if (j < nlocal) {
         f[j][0] -= fx;
@@ -272,6 +296,9 @@ void AdhesivePairStyle::compute(int eflag, int vflag) {
       }
       if (evflag) ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
     }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
   }
 }
 

@@ -76,6 +76,9 @@ class AdhesivePairStyle : public LAMMPS_NS::Pair {
   double** effective_modulus_ = nullptr;   // [itype][jtype]
   double** damping_factor_ = nullptr;
   double** surface_energy_ = nullptr;
+  // sqrt(pi gamma / E*), the one material constant the closed-form JKR
+  // force needs per pair (physics/jkr_closed_form.h).
+  double** adhesion_root_ = nullptr;
 };
 
 }  // namespace ppipe::lammps

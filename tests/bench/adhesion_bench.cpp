@@ -13,6 +13,11 @@
 // one with the ratios of atom-steps per second, multi over bin: per wall
 // second (the driver's own number) and per CPU second of the driver, which
 // other work on a shared machine disturbs less.
+//
+// With $ADHESION_BENCH_BASELINE_DRIVER naming another build of ppipe-lammps
+// (say, of the previous commit), each repeat instead runs adhesion under
+// `neighbor multi` with that driver and with $PPIPE_LAMMPS_DRIVER, one after
+// the other from the same state, and prints the ratios current / baseline.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -91,7 +96,8 @@ DataFileState released_start(const RunFinalState& compressed, double gamma) {
 }
 
 Rates adhere(const fs::path& dir, const DataFileState& start, double gamma,
-              const std::vector<double>& collection_upper, NeighborStyle style) {
+              const std::vector<double>& collection_upper, NeighborStyle style,
+              const char* label = "") {
   fs::create_directories(dir);
   write_lammps_data_file(dir / "start.data", start, "adhesion bench");
   DriverControl c = scenes::compression_control(dir, collection_upper);
@@ -118,9 +124,9 @@ Rates adhere(const fs::path& dir, const DataFileState& start, double gamma,
   rates.per_wall_second = s.at("atom_steps_per_second").get<double>();
   rates.per_cpu_second = static_cast<double>(steps) * static_cast<double>(start.size()) / cpu;
   std::printf(
-      "adhere neighbor=%s steps=%ld wall_seconds=%.2f cpu_seconds=%.2f "
+      "adhere%s neighbor=%s steps=%ld wall_seconds=%.2f cpu_seconds=%.2f "
       "atom_steps_per_second=%.3e atom_steps_per_cpu_second=%.3e\n",
-      style == NeighborStyle::Multi ? "multi" : "bin", steps, s.at("wall_seconds").get<double>(),
+      label, style == NeighborStyle::Multi ? "multi" : "bin", steps, s.at("wall_seconds").get<double>(),
       cpu, rates.per_wall_second, rates.per_cpu_second);
   return rates;
 }
@@ -158,6 +164,28 @@ int main(int argc, char** argv) {
   const double gamma = physics::surface_energy_for_relative_overlap(5.0, 1e-2);
   const DataFileState start =
       released_start(read_run_final_state(compress_dir / kRunFileName), gamma);
+  const char* baseline = std::getenv("ADHESION_BENCH_BASELINE_DRIVER");
+  const char* current = std::getenv("PPIPE_LAMMPS_DRIVER");
+  if (baseline && *baseline) {
+    if (!current || !*current) {
+      std::fprintf(stderr, "ADHESION_BENCH_BASELINE_DRIVER needs PPIPE_LAMMPS_DRIVER set too\n");
+      return 2;
+    }
+    const std::string current_driver = current;
+    for (int r = 0; r < repeats; ++r) {
+      const std::string tag = std::to_string(r);
+      ::setenv("PPIPE_LAMMPS_DRIVER", baseline, 1);
+      const Rates before = adhere(dir / ("adhere-baseline-" + tag), start, gamma, upper,
+                                  NeighborStyle::Multi, " driver=baseline");
+      ::setenv("PPIPE_LAMMPS_DRIVER", current_driver.c_str(), 1);
+      const Rates after = adhere(dir / ("adhere-current-" + tag), start, gamma, upper,
+                                 NeighborStyle::Multi, " driver=current");
+      std::printf("ratio current/baseline: per wall second %.2f, per cpu second %.2f\n",
+                  after.per_wall_second / before.per_wall_second,
+                  after.per_cpu_second / before.per_cpu_second);
+    }
+    return 0;
+  }
   for (int r = 0; r < repeats; ++r) {
     const std::string tag = std::to_string(r);
     const Rates multi =
