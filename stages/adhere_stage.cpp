@@ -63,7 +63,9 @@ AdhereStage::AdhereStage() {
   // 2: every run passes through its own checkpoints (bit-identical resume);
   // ppipe/jkr runs under `neighbor multi` (was bin), so the force sums run in
   // another order and trajectories differ at round-off.
-  spec_.version = 2;
+  // 3: ppipe/jkr's contact radius in closed form (was a Newton iteration);
+  // forces differ at round-off (~1e-15, up to ~1e-12 near tear-off).
+  spec_.version = 3;
   spec_.section = kSection;
   spec_.summary = "JKR adhesion (NVE, fixed cell) until the zero-contact particles have settled";
   spec_.inputs = {"compress"};

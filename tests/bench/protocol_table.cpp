@@ -10,9 +10,15 @@
 // a variant in a quantity is the mean of its paired differences from the
 // reference over the replicates both finished, with the 95 % t interval
 // (Student 1908); its error bound is the larger end of that interval in
-// absolute value, the worst error the replicates do not rule out. A
-// variant is "within the thesis error" when its bound is no larger than
-// the thesis protocol's own in every quantity.
+// absolute value, the worst error the replicates do not rule out. Two
+// verdicts per variant, over every quantity:
+//   within_thesis_bound  its bound is no larger than the thesis protocol's;
+//   no_detected_bias     every interval contains 0.
+// The first is strict beyond reach for any protocol whose trajectory leaves
+// the thesis's: the reference runs the thesis's own trajectory on past its
+// exit, so the thesis's differences from it are near zero, while any other
+// path reaches another of the many jammed states of the same placement
+// (docs/performance.md says what this means for choosing a protocol).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -196,12 +202,12 @@ int main(int argc, char** argv) {
          "compress_steps,adhere_steps,compress_atom_steps_per_s,adhere_atom_steps_per_s,"
          "speedup_vs_thesis";
   for (const auto& l : labels) csv << "," << l << "_error," << l << "_low," << l << "_high";
-  csv << ",within_thesis_error\n";
+  csv << ",within_thesis_bound,no_detected_bias\n";
 
   std::cout << "| scene | variant | n | compress s | adhere s | speed-up | steps (c / a) |";
   for (const auto& l : labels) std::cout << " " << l << " |";
-  std::cout << " within |\n|---|---|---|---|---|---|---|";
-  for (std::size_t k = 0; k <= labels.size(); ++k) std::cout << "---|";
+  std::cout << " within thesis bound | no detected bias |\n|---|---|---|---|---|---|---|";
+  for (std::size_t k = 0; k <= labels.size() + 1; ++k) std::cout << "---|";
   std::cout << "\n";
 
   for (const auto& [scene, variants] : variants_of) {
@@ -227,11 +233,15 @@ int main(int argc, char** argv) {
         replicates = it->second.size();
       }
       bool within = !bar.empty() && variant != "reference";
+      bool unbiased = !errors.empty() && variant != "reference";
       for (const auto& l : labels) {
         const auto e = errors.find(l);
         const auto b = bar.find(l);
         if (e == errors.end() || b == bar.end() || !(e->second.bound <= b->second.bound)) {
           within = false;
+        }
+        if (e == errors.end() || !(e->second.low <= 0.0 && e->second.high >= 0.0)) {
+          unbiased = false;
         }
       }
       csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", scene, variant, replicates,
@@ -252,8 +262,10 @@ int main(int argc, char** argv) {
         std::cout << " " << (variant == "reference" ? "0" : show(err.mean, "{:+.2g}")) << " ["
                   << show(err.low, "{:.2g}") << ", " << show(err.high, "{:.2g}") << "] |";
       }
-      csv << "," << (within ? 1 : 0) << "\n";
-      std::cout << " " << (variant == "reference" ? "" : within ? "yes" : "no") << " |\n";
+      csv << "," << (within ? 1 : 0) << "," << (unbiased ? 1 : 0) << "\n";
+      const bool ref = variant == "reference";
+      std::cout << " " << (ref ? "" : within ? "yes" : "no") << " | "
+                << (ref ? "" : unbiased ? "yes" : "no") << " |\n";
     }
   }
   return 0;

@@ -84,14 +84,16 @@ EOF
   if [ "$quick" = 1 ]; then return; fi
   cat <<'EOF'
 checks5k|{protocol: thesis, check_interval: 5000, initial_steps: 20000, timestep_update_interval: 5000}|{protocol: thesis, check_interval: 5000}
-fast-T10|{protocol: fast, timestep_fraction: 10}|{protocol: fast}
 fast-P30|{protocol: fast, precompression_pressure_factor: 30}|{protocol: fast}
+fast-growth4|{protocol: fast, timestep_growth_limit: 4}|{protocol: fast}
+fast-adhesion2500|{protocol: fast}|{protocol: fast, check_interval: 2500}
+fast-T10|{protocol: fast, timestep_fraction: 10}|{protocol: fast}
 fast-unstaged|{protocol: fast, precompression_pressure_factor: 1}|{protocol: fast}
-fast-thesis-adhesion|{protocol: fast}|{protocol: thesis}
 EOF
 }
 
-all_scenes="bimodal500 bimodal2000 tri2000 mono1000"
+# The target scene of the speed goal first: a session may end before the rest.
+all_scenes="bimodal2000 bimodal500 tri2000 mono1000"
 [ "$quick" = 1 ] && all_scenes="bimodal500"
 scenes=${SCENES:-$all_scenes}
 prefix=""
