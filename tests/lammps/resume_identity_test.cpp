@@ -2,10 +2,10 @@
 // newest checkpoint ends with exactly the packing of the run that was never
 // interrupted (every run passes through its own checkpoints,
 // driver_loop.cpp). The 200-particle scene of driver_run_test is compressed
-// and then adhered once without interruption, and each again with the
-// driver killed at three different points; every time-series value, every
-// particle's position, velocity, image and contact count, the contact list
-// and the cell are compared bit for bit.
+// (unstaged and staged) and then adhered once without interruption, and
+// each again with the driver killed at three different points; every
+// time-series value, every particle's position, velocity, image and contact
+// count, the contact list and the cell are compared bit for bit.
 //
 // Guards against: a resume that re-reads the restart file while an
 // uninterrupted run does not (the quickstart's scene 1 ended at phi 0.7084
@@ -97,11 +97,6 @@ void expect_same_run(const fs::path& reference, const fs::path& resumed, const s
   }
 }
 
-struct Phase {
-  std::string name;
-  std::vector<long> kill_after;  // progress steps, one killed run each
-};
-
 TEST(ResumedRun, IsBitIdenticalToTheUninterruptedRun) {
   scenes::point_at_the_driver();
   std::vector<double> upper;
@@ -130,6 +125,36 @@ TEST(ResumedRun, IsBitIdenticalToTheUninterruptedRun) {
     EXPECT_EQ(s.at("final"), uninterrupted.at("final")) << "killed after " << kill_after;
     expect_same_run(reference.path(), dir.path(),
                     "compress killed after step " + std::to_string(kill_after));
+  }
+
+  // A staged compression (first at 10 P, then at P: the fast protocol's
+  // path): killed in the first stage, just after the switch, and near the
+  // end; the switch itself is replayed from the checkpoint before it.
+  {
+    testing::TempDir staged_reference;
+    write_lammps_data_file(staged_reference / "start.data", scene, "resume identity");
+    DriverControl staged = scenes::compression_control(staged_reference.path(), upper);
+    staged.checkpoint_interval = 10000;
+    staged.barostat.precompression_factor = 10.0;
+    const json once = run_lammps_driver(staged, 1, quiet);
+    const long switched = once.at("precompression_end_step").get<long>();
+    const long steps = once.at("steps").get<long>();
+    ASSERT_GT(switched, 15000) << "the first stage is too short to be killed in";
+    ASSERT_GT(steps, switched + 15000) << "the second stage is too short to be killed in";
+    for (long kill_after : {switched / 2, switched + 1000, steps - 6000}) {
+      testing::TempDir dir;
+      write_lammps_data_file(dir / "start.data", scene, "resume identity");
+      DriverControl control = staged;
+      control.run_dir = dir.path();
+      control.start_data = dir / "start.data";
+      run_and_kill(control, kill_after);
+      const json s = run_lammps_driver(control, 1, quiet);
+      ASSERT_TRUE(s.at("resumed").get<bool>()) << "killed after " << kill_after;
+      EXPECT_EQ(s.at("precompression_end_step").get<long>(), switched);
+      EXPECT_EQ(s.at("final"), once.at("final")) << "killed after " << kill_after;
+      expect_same_run(staged_reference.path(), dir.path(),
+                      "staged compress killed after step " + std::to_string(kill_after));
+    }
   }
 
   // Adhesion on that packing: checks every 500 steps, checkpoints every
