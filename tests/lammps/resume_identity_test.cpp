@@ -16,6 +16,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <functional>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -97,95 +98,91 @@ void expect_same_run(const fs::path& reference, const fs::path& resumed, const s
   }
 }
 
+// Runs the control `make_control(dir)` makes once through in `reference`,
+// then once per kill point in a folder of its own, killed there and resumed;
+// every resumed run must end exactly as the uninterrupted one. Returns the
+// uninterrupted run's summary.
+json expect_resumes_identically(
+    const std::function<DriverControl(const fs::path&)>& make_control,
+    const std::function<std::vector<long>(const json&)>& kill_points,
+    const testing::TempDir& reference, const std::string& what) {
+  const json once = run_lammps_driver(make_control(reference.path()), 1, quiet);
+  EXPECT_FALSE(once.at("resumed").get<bool>());
+  for (long kill_after : kill_points(once)) {
+    testing::TempDir dir;
+    const DriverControl control = make_control(dir.path());
+    run_and_kill(control, kill_after);
+    const json s = run_lammps_driver(control, 1, quiet);
+    EXPECT_TRUE(s.at("resumed").get<bool>()) << what << " killed after " << kill_after;
+    EXPECT_EQ(s.at("steps"), once.at("steps")) << what << " killed after " << kill_after;
+    EXPECT_EQ(s.at("precompression_end_step"), once.at("precompression_end_step"));
+    EXPECT_EQ(s.at("final"), once.at("final")) << what << " killed after " << kill_after;
+    expect_same_run(reference.path(), dir.path(),
+                    what + " killed after step " + std::to_string(kill_after));
+  }
+  return once;
+}
+
 TEST(ResumedRun, IsBitIdenticalToTheUninterruptedRun) {
   scenes::point_at_the_driver();
   std::vector<double> upper;
   const DataFileState scene = scenes::bidisperse_scene(200, 5, upper);
+  const auto compression = [&](const fs::path& dir, double precompression_factor) {
+    write_lammps_data_file(dir / "start.data", scene, "resume identity");
+    DriverControl c = scenes::compression_control(dir, upper);
+    c.checkpoint_interval = 10000;
+    c.barostat.precompression_factor = precompression_factor;
+    return c;
+  };
 
   // Compression: checkpoints every 10 000 steps; killed past 12 000
   // (resumes at 10 000), 25 000 (at 20 000) and 41 000 (at 40 000).
   testing::TempDir reference;
-  write_lammps_data_file(reference / "start.data", scene, "resume identity");
-  DriverControl compress = scenes::compression_control(reference.path(), upper);
-  compress.checkpoint_interval = 10000;
-  const json uninterrupted = run_lammps_driver(compress, 1, quiet);
-  ASSERT_FALSE(uninterrupted.at("resumed").get<bool>());
-  ASSERT_GT(uninterrupted.at("steps").get<long>(), 50000) << "too short to be killed thrice";
-
-  for (long kill_after : {12000L, 25000L, 41000L}) {
-    testing::TempDir dir;
-    write_lammps_data_file(dir / "start.data", scene, "resume identity");
-    DriverControl control = compress;
-    control.run_dir = dir.path();
-    control.start_data = dir / "start.data";
-    run_and_kill(control, kill_after);
-    const json s = run_lammps_driver(control, 1, quiet);
-    ASSERT_TRUE(s.at("resumed").get<bool>()) << "killed after " << kill_after;
-    EXPECT_EQ(s.at("steps"), uninterrupted.at("steps"));
-    EXPECT_EQ(s.at("final"), uninterrupted.at("final")) << "killed after " << kill_after;
-    expect_same_run(reference.path(), dir.path(),
-                    "compress killed after step " + std::to_string(kill_after));
-  }
+  expect_resumes_identically(
+      [&](const fs::path& dir) { return compression(dir, 1.0); },
+      [](const json& once) {
+        EXPECT_GT(once.at("steps").get<long>(), 50000) << "too short to be killed thrice";
+        return std::vector<long>{12000, 25000, 41000};
+      },
+      reference, "compress");
 
   // A staged compression (first at 10 P, then at P: the fast protocol's
   // path): killed in the first stage, just after the switch, and near the
   // end; the switch itself is replayed from the checkpoint before it.
-  {
-    testing::TempDir staged_reference;
-    write_lammps_data_file(staged_reference / "start.data", scene, "resume identity");
-    DriverControl staged = scenes::compression_control(staged_reference.path(), upper);
-    staged.checkpoint_interval = 10000;
-    staged.barostat.precompression_factor = 10.0;
-    const json once = run_lammps_driver(staged, 1, quiet);
-    const long switched = once.at("precompression_end_step").get<long>();
-    const long steps = once.at("steps").get<long>();
-    ASSERT_GT(switched, 15000) << "the first stage is too short to be killed in";
-    ASSERT_GT(steps, switched + 15000) << "the second stage is too short to be killed in";
-    for (long kill_after : {switched / 2, switched + 1000, steps - 6000}) {
-      testing::TempDir dir;
-      write_lammps_data_file(dir / "start.data", scene, "resume identity");
-      DriverControl control = staged;
-      control.run_dir = dir.path();
-      control.start_data = dir / "start.data";
-      run_and_kill(control, kill_after);
-      const json s = run_lammps_driver(control, 1, quiet);
-      ASSERT_TRUE(s.at("resumed").get<bool>()) << "killed after " << kill_after;
-      EXPECT_EQ(s.at("precompression_end_step").get<long>(), switched);
-      EXPECT_EQ(s.at("final"), once.at("final")) << "killed after " << kill_after;
-      expect_same_run(staged_reference.path(), dir.path(),
-                      "staged compress killed after step " + std::to_string(kill_after));
-    }
-  }
+  testing::TempDir staged_reference;
+  expect_resumes_identically(
+      [&](const fs::path& dir) { return compression(dir, 10.0); },
+      [](const json& once) {
+        const long switched = once.at("precompression_end_step").get<long>();
+        const long steps = once.at("steps").get<long>();
+        EXPECT_GT(switched, 15000) << "the first stage is too short to be killed in";
+        EXPECT_GT(steps, switched + 15000) << "the second stage is too short to be killed in";
+        return std::vector<long>{switched / 2, switched + 1000, steps - 6000};
+      },
+      staged_reference, "staged compress");
 
-  // Adhesion on that packing: checks every 500 steps, checkpoints every
-  // 1000, the change criteria 10 times tighter than the scripts' so that
-  // the run lasts long enough to be killed three times.
+  // Adhesion on the unstaged packing: checks every 500 steps, checkpoints
+  // every 1000, the change criteria 10 times tighter than the scripts' so
+  // that the run lasts long enough to be killed three times.
   const RunFinalState compressed = read_run_final_state(reference / kRunFileName);
   testing::TempDir adhered;
-  DriverControl adhere = scenes::adhesion_control(adhered.path(), compressed, upper);
-  adhere.check_interval = 500;
-  adhere.checkpoint_interval = 1000;
-  adhere.exit = {{{Criterion::ZeroContactFraction, 0.01},
-                  {Criterion::RattlerFractionChange, 1e-3},
-                  {Criterion::CoordinationChange, 1e-3}},
-                 Combination::All};
-  const json adhered_once = run_lammps_driver(adhere, 1, quiet);
-  const long adhesion_steps = adhered_once.at("steps").get<long>();
-  ASSERT_GE(adhesion_steps, 3000) << "too short to be killed thrice";
-
-  for (long kill_after : {1200L, 2200L, adhesion_steps - 800}) {
-    testing::TempDir dir;
-    DriverControl control = scenes::adhesion_control(dir.path(), compressed, upper);
-    control.check_interval = adhere.check_interval;
-    control.checkpoint_interval = adhere.checkpoint_interval;
-    control.exit = adhere.exit;
-    run_and_kill(control, kill_after);
-    const json s = run_lammps_driver(control, 1, quiet);
-    ASSERT_TRUE(s.at("resumed").get<bool>()) << "killed after " << kill_after;
-    EXPECT_EQ(s.at("final"), adhered_once.at("final")) << "killed after " << kill_after;
-    expect_same_run(adhered.path(), dir.path(),
-                    "adhere killed after step " + std::to_string(kill_after));
-  }
+  expect_resumes_identically(
+      [&](const fs::path& dir) {
+        DriverControl c = scenes::adhesion_control(dir, compressed, upper);
+        c.check_interval = 500;
+        c.checkpoint_interval = 1000;
+        c.exit = {{{Criterion::ZeroContactFraction, 0.01},
+                   {Criterion::RattlerFractionChange, 1e-3},
+                   {Criterion::CoordinationChange, 1e-3}},
+                  Combination::All};
+        return c;
+      },
+      [](const json& once) {
+        const long steps = once.at("steps").get<long>();
+        EXPECT_GE(steps, 3000) << "too short to be killed thrice";
+        return std::vector<long>{1200, 2200, steps - 800};
+      },
+      adhered, "adhere");
 }
 
 }  // namespace
