@@ -22,6 +22,15 @@ namespace {
 
 constexpr const char* kSection = "adhesion";
 
+// The stage exists only to run adhesion; the interval rule as in compress.
+void check_section(const json& section) {
+  if (!section.at("enabled").get<bool>()) {
+    throw ParamError({"adhesion.enabled"},
+                     "adhesion.enabled is false, yet the recipe asks for output adhere");
+  }
+  lammps::require_multiple_of(section, kSection, "checkpoint_interval", "check_interval");
+}
+
 lammps::DriverControl adhesion_control(const json& section, const ParticleState& packed,
                                        double surface_energy, const StageContext& context,
                                        const fs::path& run_dir) {
@@ -118,16 +127,16 @@ AdhereStage::AdhereStage() {
   spec_.preset_param = kProtocolParam;
   spec_.presets = adhesion_protocols();
   spec_.params.insert(spec_.params.begin() + 1, protocol_param(spec_.presets));  // after `enabled`
+  spec_.validate = [](const json& scene_params) { check_section(scene_params.at(kSection)); };
+  spec_.min_particles = lammps::kMinParticles;
 }
 
 StageResult AdhereStage::run(const StageContext& context) const {
   const json& section = context.params.at(kSection);
-  if (!section.at("enabled").get<bool>()) {
-    throw StageFailure("adhesion.enabled is false, yet the recipe asks for output adhere");
-  }
-  lammps::require_multiple_of(section, kSection, "checkpoint_interval", "check_interval");
+  check_section(section);
   const fs::path compressed = context.input("compress");
   const ParticleState packed = read_particle_state(compressed / kParticleFileName);
+  lammps::require_min_particles(packed.size(), "adhere");
   lammps::RunFinalState after_compression;
   try {
     after_compression = lammps::read_run_final_state(compressed / lammps::kRunFileName);

@@ -19,6 +19,14 @@ namespace {
 
 constexpr const char* kSection = "compression";
 
+// The driver acts only at checks, so what happens between them cannot be
+// scheduled: these intervals must fall on checks.
+void check_intervals(const json& section) {
+  for (const char* name : {"initial_steps", "timestep_update_interval", "checkpoint_interval"}) {
+    lammps::require_multiple_of(section, kSection, name, "check_interval");
+  }
+}
+
 }  // namespace
 
 void apply_compression_section(const json& section, lammps::DriverControl& c) {
@@ -102,14 +110,15 @@ CompressStage::CompressStage() {
   spec_.preset_param = kProtocolParam;
   spec_.presets = compression_protocols();
   spec_.params.insert(spec_.params.begin(), protocol_param(spec_.presets));
+  spec_.validate = [](const json& scene_params) { check_intervals(scene_params.at(kSection)); };
+  spec_.min_particles = lammps::kMinParticles;
 }
 
 StageResult CompressStage::run(const StageContext& context) const {
   const json& section = context.params.at(kSection);
-  for (const char* name : {"initial_steps", "timestep_update_interval", "checkpoint_interval"}) {
-    lammps::require_multiple_of(section, kSection, name, "check_interval");
-  }
+  check_intervals(section);  // the recipe loader checked them too; a stage stands on its own
   const ParticleState placed = read_particle_state(context.input("place") / kParticleFileName);
+  lammps::require_min_particles(placed.size(), "compress");
   const fs::path run_dir = context.checkpoint_dir;
   fs::create_directories(run_dir);
   lammps::write_lammps_data_file(run_dir / kLammpsStartDataName,

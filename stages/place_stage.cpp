@@ -20,7 +20,8 @@ PlaceStage::PlaceStage() {
   spec_.params = {
       {"phi0", ParamType::Float, 0.05, 0.0, false, 0.6, true, {}, "",
        "initial packing fraction (Sec. 3.1 uses 0.05)"},
-      {"max_attempts", ParamType::Int, 100000, 1.0, true, std::nullopt, true, {}, "attempts",
+      // Bounded: the placement's running time is up to this times N.
+      {"max_attempts", ParamType::Int, 100000, 1.0, true, 1e8, true, {}, "attempts",
        "random positions tried per particle before phi0 is declared too high"},
   };
 }

@@ -1,5 +1,7 @@
 #include "stages/sample_stage.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,6 +12,44 @@
 namespace ppipe::stages {
 
 using nlohmann::json;
+
+namespace {
+
+// What the sampler would refuse only after it started: a component whose
+// mean and spread give no finite lognormal, or whose truncation interval
+// holds (almost) nothing, so that every draw is rejected.
+void check_distributions(const json& scene_params) {
+  const physics::SamplingRequest request = sampling_request_from_params(scene_params);
+  const json& components = scene_params.at("components");
+  for (std::size_t k = 0; k < request.components.size(); ++k) {
+    const auto& c = request.components[k];
+    if (c.target_fraction == 0.0) continue;  // never drawn
+    const std::string prefix = "components." + components[k].at("name").get<std::string>() + ".";
+    if (!std::isfinite(c.diameter.mu) || !std::isfinite(c.diameter.sigma)) {
+      throw ParamError({prefix + "mean_um", prefix + "std_um", "components"},
+                       fmt::format("component '{}': mean_um = {} and std_um = {} give no finite "
+                                   "lognormal (Eqs. 2.1-2.2)", components[k].at("name").get<std::string>(),
+                                   components[k].at("mean_um").get<double>(),
+                                   components[k].at("std_um").get<double>()));
+    }
+    if (!(physics::lognormal_interval_probability(c.diameter, c.lower_um, c.upper_um) >=
+          physics::kMinIntervalProbability)) {
+      throw ParamError({prefix + "truncate_min_um", prefix + "truncate_max_um", "components"},
+                       fmt::format("component '{}': the truncation interval holds (almost) none "
+                                   "of the size distribution",
+                                   components[k].at("name").get<std::string>()));
+    }
+  }
+  std::uint64_t fixed = 0;
+  for (const auto& c : request.components) fixed += c.fixed_count;
+  if (request.target_count > request.max_count || fixed > request.max_count) {
+    throw ParamError({"sampling.target_n", "components"},
+                     fmt::format("the sample would hold more than {} particles, the sampler's "
+                                 "limit", request.max_count));
+  }
+}
+
+}  // namespace
 
 SampleStage::SampleStage() {
   spec_.name = "sample";
@@ -25,6 +65,7 @@ SampleStage::SampleStage() {
       {"target_n", ParamType::Int, nullptr, 1.0, true, std::nullopt, true, {}, "particles",
        "draw exactly this many particles (needed with number fractions)"},
   };
+  spec_.validate = check_distributions;
 }
 
 StageResult SampleStage::run(const StageContext& context) const {

@@ -126,6 +126,14 @@ struct StageSpec {
   // parameter `preset_param` (whose choices are the presets' names).
   std::string preset_param;
   std::vector<ParamPreset> presets;
+  // Rules across this stage's parameters (one a multiple of another, a
+  // switch that must be on), checked for every scene before anything runs,
+  // on the scene's parameters (presets and sweep resolved). Throws
+  // ParamError naming the offending parameter; unset: nothing to check.
+  std::function<void(const nlohmann::json& scene_params)> validate;
+  // The fewest particles the stage can work with (a LAMMPS run of a
+  // handful of spheres only burns its step budget); 0: any number.
+  std::uint64_t min_particles = 0;
 };
 
 // One member scene of a group stage.
@@ -180,6 +188,21 @@ class StageFailure : public std::runtime_error {
 
  private:
   bool physically_invalid_;
+};
+
+// A recipe parameter value that breaks a rule of its stage: `paths` name
+// the parameters involved ("compression.initial_steps" first, then
+// "compression.check_interval"), so the recipe loader can point at the
+// first of them the recipe sets. A StageFailure too, so the same check run
+// by the stage itself fails the stage.
+class ParamError : public StageFailure {
+ public:
+  ParamError(std::vector<std::string> paths, const std::string& message)
+      : StageFailure(message), paths_(std::move(paths)) {}
+  const std::vector<std::string>& paths() const { return paths_; }
+
+ private:
+  std::vector<std::string> paths_;
 };
 
 struct StageContext {

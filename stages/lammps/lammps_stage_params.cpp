@@ -75,8 +75,16 @@ void require_multiple_of(const nlohmann::json& section, const std::string& secti
   const auto value = section.at(name).get<std::int64_t>();
   const auto step = section.at(base).get<std::int64_t>();
   if (step > 0 && value % step != 0) {
-    throw stages::StageFailure(fmt::format("{0}.{1} = {2} must be a multiple of {0}.{3} = {4}",
-                                           section_name, name, value, base, step));
+    throw stages::ParamError({section_name + "." + name, section_name + "." + base},
+                             fmt::format("{0}.{1} = {2} must be a multiple of {0}.{3} = {4}",
+                                         section_name, name, value, base, step));
+  }
+}
+
+void require_min_particles(std::uint64_t count, const std::string& stage) {
+  if (count < kMinParticles) {
+    throw stages::StageFailure(fmt::format("{} needs at least {} particles; the packing has {}",
+                                           stage, kMinParticles, count));
   }
 }
 

@@ -30,9 +30,17 @@ void apply_run_control(const nlohmann::json& section, DriverControl& control);
 
 int mpi_ranks_from(const nlohmann::json& section);
 
-// Throws StageFailure naming both recipe parameters unless
+// Throws stages::ParamError naming both recipe parameters unless
 // section[name] is a multiple of section[base] (zero counts as one: "never").
 void require_multiple_of(const nlohmann::json& section, const std::string& section_name,
                          const std::string& name, const std::string& base);
+
+// The fewest particles a LAMMPS stage runs with. Below it a "packing" is a
+// few spheres in a cell of their own size: the exit criteria are
+// meaningless and the run only uses up max_steps (docs/recipes.md).
+inline constexpr std::uint64_t kMinParticles = 10;
+
+// Throws StageFailure when `count` is below kMinParticles.
+void require_min_particles(std::uint64_t count, const std::string& stage);
 
 }  // namespace ppipe::lammps

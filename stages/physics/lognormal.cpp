@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace ppipe::physics {
 
@@ -28,10 +30,15 @@ double lognormal_raw_moment(const LognormalParameters& p, double k) {
 
 double draw_lognormal(RandomStream& stream, const LognormalParameters& p, double lower,
                       double upper) {
-  for (;;) {
+  for (std::uint64_t attempt = 0; attempt < kMaxDrawAttempts; ++attempt) {
     const double d = std::exp(p.mu + p.sigma * stream.standard_normal());
     if (d >= lower && d <= upper) return d;
   }
+  throw std::invalid_argument(
+      "no diameter in [" + std::to_string(lower) + ", " + std::to_string(upper) + "] um in " +
+      std::to_string(kMaxDrawAttempts) + " draws of the lognormal (mu " + std::to_string(p.mu) +
+      ", sigma " + std::to_string(p.sigma) + "): the truncation interval holds (almost) none "
+      "of the distribution");
 }
 
 double lognormal_interval_probability(const LognormalParameters& p, double lower, double upper) {

@@ -1,6 +1,8 @@
 // Lognormal particle size distributions (thesis Sec. 2.1.1).
 #pragma once
 
+#include <cstdint>
+
 #include "stages/physics/random_stream.h"
 
 namespace ppipe::physics {
@@ -24,8 +26,15 @@ double lognormal_std(const LognormalParameters& p);
 // k-th raw moment E[d^k] = exp(k mu + k^2 sigma^2 / 2).
 double lognormal_raw_moment(const LognormalParameters& p, double k);
 
+// Rejections one draw may take: an interval of probability 1e-6 or more
+// (what sampling accepts) is missed that often with probability e^-100, while a
+// draw that can never succeed (NaN parameters, an empty interval) ends in
+// a second or so instead of spinning forever.
+inline constexpr std::uint64_t kMaxDrawAttempts = 100'000'000;
+
 // One draw, restricted to [lower, upper] by rejection (pass 0 and +inf for
-// no truncation). The caller guarantees the interval has probability mass.
+// no truncation). Throws std::invalid_argument after kMaxDrawAttempts
+// rejections.
 double draw_lognormal(RandomStream& stream, const LognormalParameters& p, double lower,
                       double upper);
 

@@ -21,12 +21,28 @@ void check_request(const SamplingRequest& request) {
     }
     if (c.target_fraction == 0.0) continue;  // absent from this blend: never drawn
     any_positive = true;
-    if (lognormal_interval_probability(c.diameter, c.lower_um, c.upper_um) < 1e-9) {
+    // A mean or spread whose squares overflow or underflow gives NaN or
+    // infinite parameters, whose every draw is rejected.
+    if (!std::isfinite(c.diameter.mu) || !std::isfinite(c.diameter.sigma)) {
+      throw std::invalid_argument("component " + std::to_string(k) +
+                                  ": the mean and standard deviation give no finite lognormal "
+                                  "(mu " + std::to_string(c.diameter.mu) + ", sigma " +
+                                  std::to_string(c.diameter.sigma) + ")");
+    }
+    if (!(lognormal_interval_probability(c.diameter, c.lower_um, c.upper_um) >=
+          kMinIntervalProbability)) {
       throw std::invalid_argument("component " + std::to_string(k) +
                                   ": the truncation interval holds (almost) no particles");
     }
   }
   if (!any_positive) throw std::invalid_argument("no component has a positive fraction");
+  // Known before the first draw: fail now rather than after max_count draws.
+  std::uint64_t fixed = 0;
+  for (const auto& c : request.components) fixed += c.fixed_count;
+  if (request.target_count > request.max_count || fixed > request.max_count) {
+    throw std::invalid_argument("the sample would hold more than " +
+                                std::to_string(request.max_count) + " particles");
+  }
 }
 
 // Fills the achieved fractions and errors from the drawn particles.

@@ -54,6 +54,11 @@ struct ParticleSample {
   bool tolerance_reached = false;
 };
 
+// The least probability a truncation interval may hold: below it a draw
+// takes over a million rejections on average, and a draw must succeed
+// within kMaxDrawAttempts.
+inline constexpr double kMinIntervalProbability = 1e-6;
+
 // Throws std::invalid_argument on an impossible request (no components,
 // fractions <= 0, a truncation interval without probability mass, or the
 // tolerance not reached within max_count particles).

@@ -29,7 +29,9 @@ class MultiLevelGrid {
       // about twice the level's particles: a sparse level (a few huge
       // spheres, or small ones at phi0 = 0.05) would otherwise cost memory
       // without saving checks.
-      const int by_size = std::max(1, static_cast<int>(std::floor(box_length / level.max_diameter)));
+      // Clamped before the cast: a tiny level in a huge box would overflow int.
+      const double fitting = std::min(std::floor(box_length / level.max_diameter), 1.0e6);
+      const int by_size = std::max(1, static_cast<int>(fitting));
       const int by_count =
           std::max(1, static_cast<int>(std::ceil(std::cbrt(2.0 * static_cast<double>(counts[l])))));
       level.cells_per_side = std::min(by_size, by_count);
