@@ -3,6 +3,11 @@
 add_library(ppipe_pipeline STATIC
   recipe.cpp
   recipe_values.cpp
+  recipe_file.cpp
+  recipe_yaml.cpp
+  sweep_size.cpp
+  scene_checks.cpp
+  utf8.cpp
   recipe_schema_text.cpp
   stage_tables_text.cpp
   stage_key.cpp

@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "pipeline/recipe_file.h"
 #include "pipeline/recipe_values.h"
+#include "pipeline/recipe_yaml.h"
+#include "pipeline/scene_checks.h"
+#include "pipeline/sweep_size.h"
 #include "store/digest.h"
 
 namespace ppipe::pipeline {
@@ -33,6 +35,11 @@ namespace {
 // and contact history; the tessellation holds a Voronoi cell per particle.
 constexpr std::uint64_t kBytesPerParticle = 2048;
 
+// Beyond this spread the lognormal of Eqs. 2.1-2.2 spans many decades of
+// diameter: no powder is like that, and sampling it to a mass-fraction
+// tolerance would need more particles than any machine holds.
+constexpr double kMaxStdOverMean = 10.0;
+
 }  // namespace
 
 // The fields of one component; name is required, as are density, mean and
@@ -46,9 +53,11 @@ const std::vector<ParamSpec>& component_fields() {
       {"mass_fraction", ParamType::Float, nullptr, 0.0, true, 1.0, true, {}, "", "mass fraction"},
       {"number_fraction", ParamType::Float, nullptr, 0.0, true, 1.0, true, {}, "",
        "number fraction (instead of mass_fraction)"},
-      {"mean_um", ParamType::Float, nullptr, 0.0, false, std::nullopt, true, {}, "um",
+      // 1e6 um = 1 m: far beyond any powder, and low enough that the
+      // lognormal conversion (which squares these) stays finite.
+      {"mean_um", ParamType::Float, nullptr, 0.0, false, 1e6, true, {}, "um",
        "mean diameter"},
-      {"std_um", ParamType::Float, nullptr, 0.0, false, std::nullopt, true, {}, "um",
+      {"std_um", ParamType::Float, nullptr, 0.0, false, 1e6, true, {}, "um",
        "standard deviation of the diameter (the lognormal width)"},
       {"truncate_min_um", ParamType::Float, nullptr, 0.0, true, std::nullopt, true, {}, "um",
        "smallest diameter drawn (optional)"},
@@ -85,13 +94,7 @@ class Loader {
       : file_(file), registry_(registry) {}
 
   Recipe load(const std::string& text) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-      throw RecipeError({file_, e.mark.line + 1, e.mark.column + 1},
-                        "YAML syntax error: " + e.msg);
-    }
+    const YAML::Node root = parse_recipe_yaml(text, file_);
     if (!root.IsMap()) throw RecipeError({file_, 1, 1}, "a recipe must be a YAML mapping");
 
     Recipe recipe;
@@ -110,14 +113,19 @@ class Loader {
     recipe.params["components"] = load_components(root, recipe.components_location);
     for (const stages::Stage* stage : registry_.all()) {
       const auto& spec = stage->spec();
+      for (auto it = root.begin(); it != root.end(); ++it) {
+        if (it->first.Scalar() == spec.section) locations_[spec.section] = at(it->first);
+      }
       recipe.params[spec.section] = load_section(root[spec.section], spec);
     }
+    check_target_n(recipe.params);
     recipe.presets = section_presets();
     recipe.given_paths = given_paths_;
+    recipe.locations = locations_;
     recipe.params = scene_parameters(recipe, {});
     recipe.sweep = load_sweep(root["sweep"], recipe.params);
     recipe.outputs = load_outputs(root["outputs"]);
-    check_every_point(recipe);
+    check_scenes(recipe, registry_);
     return recipe;
   }
 
@@ -150,7 +158,10 @@ class Loader {
     for (const auto& param : spec.params) {
       const std::string path = spec.section + "." + param.name;
       const bool given = node && node.IsMap() && node[param.name];
-      if (given) given_paths_.insert(path);
+      if (given) {
+        given_paths_.insert(path);
+        locations_[path] = at(node[param.name]);
+      }
       section[param.name] =
           given ? convert_value(node[param.name], param, path, file_) : param.default_value;
     }
@@ -161,6 +172,7 @@ class Loader {
     const YAML::Node list = root["components"];
     if (!list) throw RecipeError({file_, 1, 1}, "missing 'components' (the blend)");
     location = at(list);
+    locations_["components"] = location;
     if (!list.IsSequence() || list.size() == 0) {
       throw RecipeError(at(list), "'components' must be a non-empty list");
     }
@@ -173,9 +185,10 @@ class Loader {
       for (const auto& field : component_fields()) {
         const YAML::Node value = node[field.name];
         if (!value) continue;
-        component[field.name] =
-            convert_value(value, field, "components[" + std::to_string(components.size()) + "]." +
-                                            field.name, file_);
+        const std::string path =
+            "components[" + std::to_string(components.size()) + "]." + field.name;
+        component[field.name] = convert_value(value, field, path, file_);
+        if (field.name == "count") check_particle_count(component[field.name], path, at(value));
       }
       for (const char* required : {"name", "density_kg_m3", "mean_um", "std_um"}) {
         if (!component.contains(required)) {
@@ -231,6 +244,7 @@ class Loader {
     for (auto it = node.begin(); it != node.end(); ++it) {
       SweepAxis axis;
       axis.path = it->first.Scalar();
+      axis.location = at(it->first);
       const ParamSpec& spec = resolve_path(axis.path, params, it->first);
       if (!seen.insert(axis.path).second) {
         throw RecipeError(at(it->first), fmt::format("'{}' is swept twice", axis.path));
@@ -239,9 +253,13 @@ class Loader {
         throw RecipeError(at(it->second),
                           fmt::format("the values of '{}' must be a non-empty list", axis.path));
       }
+      const bool counts_particles =
+          axis.path == "sampling.target_n" ||
+          (axis.path.rfind("components.", 0) == 0 && spec.name == "count");
       for (const YAML::Node& value : it->second) {
         axis.values.push_back(convert_value(value, spec, axis.path, file_));
         axis.value_locations.push_back(at(value));
+        if (counts_particles) check_particle_count(axis.values.back(), axis.path, at(value));
       }
       axes.push_back(std::move(axis));
     }
@@ -268,7 +286,12 @@ class Loader {
     if (const YAML::Node replicates = node["replicates"]) {
       ParamSpec spec{"replicates", ParamType::Int, 1, 1.0, true, 100000.0};
       sweep.replicates = convert_value(replicates, spec, "sweep.replicates", file_).get<int>();
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        if (it->first.Scalar() == "replicates") sweep.replicates_location = at(it->first);
+      }
     }
+    SourceLocation sweep_location = at(node);
+    check_sweep_size(sweep, sweep_location);
     return sweep;
   }
 
@@ -290,28 +313,24 @@ class Loader {
     return outputs;
   }
 
-  // The blend must make sense at every sweep point, not just the base.
-  void check_every_point(const Recipe& recipe) const {
-    check_blend(recipe.params, recipe.components_location);
-    const auto points = sweep_points(recipe.sweep);
-    if (points.size() > 1000000) {
-      throw RecipeError({file_, 1, 1}, fmt::format("the sweep has {} points; at most 1000000",
-                                                   points.size()));
+  // A particle count is checked where it is written: later, in the blend
+  // or in a scene, its location would be lost.
+  void check_particle_count(const json& value, const std::string& path,
+                            const SourceLocation& where) const {
+    if (value.is_null()) return;
+    const auto n = value.get<std::int64_t>();
+    const std::uint64_t limit = max_particles_for_memory();
+    if (n > 0 && static_cast<std::uint64_t>(n) > limit) {
+      throw RecipeError(where, fmt::format("{} = {} is more particles than this machine's "
+                                           "memory can hold (about {})", path, n, limit));
     }
-    for (const auto& point : points) {
-      SourceLocation where = recipe.components_location;
-      for (const auto& axis : recipe.sweep.grid) {
-        if (axis.path.rfind("components.", 0) == 0 || axis.path == "sampling.target_n") {
-          where = axis.value_locations.front();
-        }
-      }
-      for (const auto& axis : recipe.sweep.zip) {
-        if (axis.path.rfind("components.", 0) == 0 || axis.path == "sampling.target_n") {
-          where = axis.value_locations.front();
-        }
-      }
-      check_blend(scene_parameters(recipe, point), where);
-    }
+  }
+
+  void check_target_n(const json& params) const {
+    if (!params.contains("sampling")) return;  // a registry without the sample stage
+    const auto where = locations_.find("sampling.target_n");
+    if (where == locations_.end()) return;  // the default: none
+    check_particle_count(params["sampling"]["target_n"], "sampling.target_n", where->second);
   }
 
   // Every stage's presets, completed (SectionPresets).
@@ -346,6 +365,7 @@ class Loader {
   std::string file_;
   const stages::StageRegistry& registry_;
   mutable std::set<std::string> given_paths_;  // filled as load_section reads the file
+  mutable std::map<std::string, SourceLocation> locations_;  // Recipe::locations
 };
 
 }  // namespace
@@ -441,18 +461,26 @@ void check_blend(const json& params, const SourceLocation& where) {
     throw RecipeError(where, fmt::format("the {}s add up to {:.9g}, not 1 (within 1e-6)",
                                          fraction, sum));
   }
+  std::uint64_t fixed = 0;
+  for (const auto& c : components) {
+    const double ratio = c.at("std_um").get<double>() / c.at("mean_um").get<double>();
+    if (!(ratio <= kMaxStdOverMean)) {
+      throw RecipeError(where, fmt::format("component '{}': std_um / mean_um = {:.3g}; at most {} "
+                                           "(a lognormal that wide spans many decades of "
+                                           "diameter)", c["name"].get<std::string>(), ratio,
+                                           kMaxStdOverMean));
+    }
+    if (c.contains("count") && !c["count"].is_null()) fixed += c["count"].get<std::uint64_t>();
+  }
+  const std::uint64_t limit = max_particles_for_memory();
+  if (fixed > limit) {
+    throw RecipeError(where, fmt::format("the fixed counts add up to {} particles, more than this "
+                                         "machine's memory can hold (about {})", fixed, limit));
+  }
   if (!params.contains("sampling")) return;  // a registry without the sample stage
   const json& target_n = params.at("sampling").at("target_n");
   if (by_number && target_n.is_null()) {
     throw RecipeError(where, "number fractions need sampling.target_n (how many particles)");
-  }
-  if (!target_n.is_null()) {
-    const auto n = target_n.get<std::int64_t>();
-    const std::uint64_t limit = max_particles_for_memory();
-    if (n > 0 && static_cast<std::uint64_t>(n) > limit) {
-      throw RecipeError(where, fmt::format("sampling.target_n = {} is more particles than this "
-                                           "machine's memory can hold (about {})", n, limit));
-    }
   }
 }
 
@@ -472,11 +500,7 @@ Recipe parse_recipe(const std::string& text, const std::string& file_name,
 }
 
 Recipe load_recipe(const std::filesystem::path& file, const stages::StageRegistry& registry) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw RecipeError({file.string(), 0, 0}, "cannot read the recipe file");
-  std::stringstream text;
-  text << in.rdbuf();
-  Recipe recipe = parse_recipe(text.str(), file.string(), registry);
+  Recipe recipe = parse_recipe(read_recipe_text(file), file.string(), registry);
   recipe.file = file;
   return recipe;
 }

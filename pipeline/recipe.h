@@ -40,12 +40,14 @@ struct SweepAxis {
   std::string path;
   std::vector<nlohmann::json> values;
   std::vector<SourceLocation> value_locations;
+  SourceLocation location;  // of the path, the axis's key
 };
 
 struct Sweep {
   std::vector<SweepAxis> grid;  // every combination
   std::vector<SweepAxis> zip;   // walked in step; all the same length
   int replicates = 1;
+  SourceLocation replicates_location;  // line 0 when not given
 };
 
 // The presets of one section, each completed to every parameter any of
@@ -72,6 +74,9 @@ struct Recipe {
   std::vector<std::string> outputs;
   std::string text_digest;  // of the recipe file's bytes
   SourceLocation components_location;
+  // Where the file sets things, for messages about rules across fields:
+  // "section" (the section's key), "section.name" (a parameter's value).
+  std::map<std::string, SourceLocation> locations;
 };
 
 // Parses and validates; throws RecipeError (syntax, unknown key with the

@@ -76,11 +76,21 @@ bool prepare_file(const fs::path& file) {
 
 }  // namespace
 
+std::string with_rebuild_hint(const fs::path& file, const std::string& message) {
+  const bool damaged = message.find("file is not a database") != std::string::npos ||
+                       message.find("malformed") != std::string::npos;
+  if (!damaged) return message;
+  return fmt::format("{}: {}; the database is rebuilt from the store: delete it (and its -wal "
+                     "and -shm files) and run the command again", file.string(), message);
+}
+
 ResultsDatabase::ResultsDatabase(const fs::path& file, const stages::StageRegistry& registry)
-    : connection_((created_ = prepare_file(file), file), false) {
+try : connection_((created_ = prepare_file(file), file), false) {
   connection_.execute("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
   if (connection_.scalar_int("PRAGMA user_version") != kDatabaseSchemaVersion) create_schema();
   create_stage_tables(registry);
+} catch (const std::runtime_error& e) {
+  throw std::runtime_error(with_rebuild_hint(file, e.what()));
 }
 
 void ResultsDatabase::create_stage_tables(const stages::StageRegistry& registry) {

@@ -35,6 +35,11 @@ struct RunInfo {
 enum class RunStatus { Pending, Done, Cached, Failed, Invalid, Skipped, Interrupted };
 const char* to_string(RunStatus status);
 
+// `message` (an SQLite error on opening `file`), with the way out when it
+// says the file is damaged: the database is only an index of the store, so
+// deleting it makes the next command rebuild it.
+std::string with_rebuild_hint(const std::filesystem::path& file, const std::string& message);
+
 class ResultsDatabase {
  public:
   // The stages' declared tables (TableSpec) are created as needed: a stage

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "stages/csv_field.h"
+
 namespace ppipe::stages {
 
 void write_lammps_data(std::ostream& out, const ParticleState& state, const std::string& title) {
@@ -29,7 +31,8 @@ void write_particle_csv(std::ostream& out, const ParticleState& state) {
     const auto& x = state.positions[i];
     const auto c = static_cast<std::size_t>(state.components[i]);
     fmt::print(out, "{},{},{},{:.17g},{:.17g},{:.17g},{:.17g}\n", i + 1, c,
-               c < state.component_names.size() ? state.component_names[c] : "", state.diameters[i],
+               csv_field(c < state.component_names.size() ? state.component_names[c] : ""),
+               state.diameters[i],
                x[0], x[1], x[2]);
   }
 }

@@ -6,6 +6,7 @@
 #include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/cli/table_printer.h"
+#include "pipeline/results_database.h"
 #include "pipeline/workspace.h"
 
 namespace ppipe::cli {
@@ -29,12 +30,19 @@ int query(const QueryArguments& args) {
   }
   // Opened read-only: SQLite itself refuses any write, whatever the SQL.
   pipeline::SqliteConnection connection(database_file, /*read_only=*/true);
+  try {
+    connection.scalar_int("PRAGMA user_version");  // SQLite reads the file only when asked
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(pipeline::with_rebuild_hint(database_file, e.what()));
+  }
   const char* tail = nullptr;
   sqlite3_stmt* raw = nullptr;
   if (sqlite3_prepare_v2(connection.handle(), args.sql.c_str(), -1, &raw, &tail) != SQLITE_OK) {
     throw std::invalid_argument(std::string("SQL error: ") + sqlite3_errmsg(connection.handle()));
   }
   sqlite3_finalize(raw);
+  // Empty, blank or comment-only SQL prepares to no statement at all.
+  if (!raw) throw std::invalid_argument("no SQL statement given");
   if (tail && std::string(tail).find_first_not_of(" \t\r\n;") != std::string::npos) {
     throw std::invalid_argument("one SQL statement at a time");
   }

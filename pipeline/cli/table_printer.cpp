@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "stages/csv_field.h"
+
 namespace ppipe::cli {
 
 std::string value_text(const pipeline::SqlValue& value) {
@@ -16,12 +18,7 @@ std::string value_text(const pipeline::SqlValue& value) {
 
 namespace {
 
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += (c == '"' ? std::string("\"\"") : std::string(1, c));
-  return quoted + "\"";
-}
+using stages::csv_field;
 
 nlohmann::json json_value(const pipeline::SqlValue& value) {
   if (std::holds_alternative<std::nullptr_t>(value)) return nullptr;

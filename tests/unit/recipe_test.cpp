@@ -83,9 +83,9 @@ TEST(Recipe, WrongType) {
 
 TEST(Recipe, NegativeOrZeroWidth) {
   EXPECT_EQ(error_of(replaced(kValid, "std_um: 4.22", "std_um: -1")),
-            "blend.yaml:4:79: components[0].std_um must be > 0 (got -1)");
+            "blend.yaml:4:79: components[0].std_um must be > 0 and <= 1000000 (got -1)");
   EXPECT_EQ(error_of(replaced(kValid, "std_um: 4.22", "std_um: 0")),
-            "blend.yaml:4:79: components[0].std_um must be > 0 (got 0)");
+            "blend.yaml:4:79: components[0].std_um must be > 0 and <= 1000000 (got 0)");
 }
 
 TEST(Recipe, ZeroOrNegativeDensity) {
@@ -114,7 +114,8 @@ TEST(Recipe, ImpossibleParticleCount) {
             "blend.yaml:7:13: sampling.target_n must be >= 1 (got -5)");
   const std::string too_many = "  target_n: " + std::to_string(max_particles_for_memory() + 1) + "\n";
   const std::string message = error_of(replaced(kValid, "  tolerance: 1e-2\n", too_many));
-  EXPECT_EQ(message.rfind("blend.yaml:4:3: sampling.target_n = ", 0), 0u) << message;
+  // At the value itself, not at the components.
+  EXPECT_EQ(message.rfind("blend.yaml:7:13: sampling.target_n = ", 0), 0u) << message;
   EXPECT_NE(message.find("more particles than this machine's memory can hold"), std::string::npos);
 }
 

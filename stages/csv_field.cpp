@@ -1,0 +1,12 @@
+#include "stages/csv_field.h"
+
+namespace ppipe::stages {
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += (c == '"' ? std::string("\"\"") : std::string(1, c));
+  return quoted + "\"";
+}
+
+}  // namespace ppipe::stages
