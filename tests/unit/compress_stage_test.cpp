@@ -97,7 +97,7 @@ TEST(PackingSource, AnalysisReadsAdhereUnlessAdhesionIsOff) {
 // A compress stage run in its own folders with a fake driver.
 class FakeDriverRun {
  public:
-  explicit FakeDriverRun(const std::string& script_body) {
+  explicit FakeDriverRun(const std::string& script_body, int particles = 10) {
     const fs::path script = dir_ / "fake-ppipe-lammps";
     std::ofstream(script) << "#!/bin/sh\n" << script_body << "\n";
     ::chmod(script.c_str(), 0755);
@@ -105,9 +105,13 @@ class FakeDriverRun {
 
     fs::create_directories(dir_ / "place");
     ParticleState placed;
-    placed.positions = {{1, 1, 1}, {4, 4, 4}};
-    placed.diameters = {1.0, 2.0};
-    placed.components = {0, 1};
+    // Spheres on a lattice of spacing 2: none overlap. At least
+    // lammps::kMinParticles unless a test wants fewer.
+    for (int i = 0; i < particles; ++i) {
+      placed.positions.push_back({1.0 + 2 * (i % 4), 1.0 + 2 * (i / 4), 1.0});
+      placed.diameters.push_back(i % 2 ? 1.5 : 1.0);
+      placed.components.push_back(i % 2);
+    }
     placed.component_names = {"small", "large"};
     placed.box_h = {8, 0, 0, 0, 8, 0, 0, 0, 8};
     placed.collection_upper_diameters = {2.0};
@@ -216,6 +220,15 @@ TEST(LammpsStageRuns, AttemptsCountEveryStartOfTheDriver) {
   const json summary = lammps::run_lammps_driver(control, 1, [](const std::string&) {});
   ::unsetenv("PPIPE_LAMMPS_DRIVER");
   EXPECT_EQ(summary.at("attempts").get<int>(), 2);
+}
+
+// The recipe loader refuses a sample it knows to be too small; one left to
+// the mass-fraction tolerance is caught here, before LAMMPS starts.
+TEST(LammpsStageFailures, TooFewParticlesFailBeforeTheDriverStarts) {
+  testing::TempDir marks;
+  FakeDriverRun run("touch " + (marks / "started").string(), 9);
+  EXPECT_STREQ(run.failure().what(), "compress needs at least 10 particles; the packing has 9");
+  EXPECT_FALSE(fs::exists(marks / "started"));
 }
 
 TEST(LammpsStageFailures, MissingDriverIsNamed) {
