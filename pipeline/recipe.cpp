@@ -30,6 +30,15 @@ RecipeError::RecipeError(const SourceLocation& where, const std::string& message
 
 namespace {
 
+// A name is written into file names, SQL text and terminal lines; a NUL
+// would cut it short in every C interface, a newline would split a line.
+bool has_control_character(const std::string& text) {
+  return std::any_of(text.begin(), text.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u < 0x20 || u == 0x7f;
+  });
+}
+
 // Memory one particle needs through the whole pipeline, generously: the
 // LAMMPS stages hold per-atom arrays, neighbour lists with ~15 neighbours
 // and contact history; the tessellation holds a Voronoi cell per particle.
@@ -105,6 +114,10 @@ class Loader {
     recipe.campaign = convert_value(campaign, {"campaign", ParamType::String}, "campaign", file_)
                           .get<std::string>();
     if (recipe.campaign.empty()) throw RecipeError(at(campaign), "campaign must not be empty");
+    if (has_control_character(recipe.campaign)) {
+      throw RecipeError(at(campaign), "campaign must not contain control characters (NUL, tab, "
+                                      "newline, ...)");
+    }
     if (const YAML::Node seed = root["seed"]) {
       ParamSpec spec{"seed", ParamType::Int, 1, 0.0};
       recipe.seed = convert_value(seed, spec, "seed", file_).get<std::uint64_t>();
@@ -197,7 +210,8 @@ class Loader {
         }
       }
       const std::string name = component["name"].get<std::string>();
-      if (name.empty() || name.find_first_of(". \t[]") != std::string::npos) {
+      if (name.empty() || name.find_first_of(". \t[]") != std::string::npos ||
+          has_control_character(name)) {
         throw RecipeError(at(node["name"]),
                           "a component name must be non-empty, without dots, spaces or brackets");
       }

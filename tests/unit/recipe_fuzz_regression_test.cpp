@@ -53,5 +53,22 @@ TEST(RecipeFuzzRegression, EveryFoundInputGetsARecipeOrOneRecipeError) {
   }
 }
 
+TEST(RecipeFuzzRegression, NamesWithNulBytesAreRefused) {
+  // Before: campaign "a\0b" was taken as "a" by every C interface.
+  const fs::path file = fs::path(PPIPE_SOURCE_DIR) / "tests/fuzz/regressions/nul-in-name.yaml";
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    parse_recipe(text.str(), "nul-in-name.yaml", stages::default_registry());
+    FAIL() << "accepted";
+  } catch (const RecipeError& e) {
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_NE(std::string(e.what()).find("campaign must not contain control characters"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace ppipe::pipeline
