@@ -243,6 +243,118 @@ TEST(FindContacts, MatchesBruteForceWhenReachExceedsTheCell) {
   expect_same_pairs(got.near_pairs, want.near_pairs);
 }
 
+// The reach of a sphere's grid search must include the gap limit:
+// r_i + R_class + gap. With it shortened to r_i + R_class, a near pair whose
+// partner lies in the next grid cell, or across the periodic boundary, is
+// never visited. The three tests below guard against that mutation.
+
+TEST(FindContacts, NearPairAcrossThePeriodicBoundaryByHand) {
+  // Cube of edge 10, diameters 0.9, centres at x = 8.85 and x = 0.05: the
+  // image of the second at x = 10.05 is 1.2 away, a surface gap of
+  // 1.2 - 0.9 = 0.3 < 0.5. One grid cell per axis (two spheres in a
+  // volume of 1000), so the first sphere's reach 0.45 + 0.45 + 0.5 = 1.4
+  // must take it past x = 10, into image (1, 0, 0).
+  const PeriodicCell cell = PeriodicCell::cube(10.0);
+  const std::vector<Vec3> positions = {{8.85, 5.0, 5.0}, {0.05, 5.0, 5.0}};
+  const std::vector<double> diameters = {0.9, 0.9};
+  ContactSearchOptions options;
+  options.gap_limit = 0.5;
+  const ContactLists lists = find_contacts(cell, positions, diameters, options);
+  EXPECT_TRUE(lists.contacts.empty());
+  ASSERT_EQ(lists.near_pairs.size(), 1u);
+  EXPECT_EQ(lists.near_pairs[0].i, 0u);
+  EXPECT_EQ(lists.near_pairs[0].j, 1u);
+  EXPECT_EQ(lists.near_pairs[0].image, (ImageIndex{1, 0, 0}));
+  EXPECT_NEAR(lists.near_pairs[0].centre_distance, 1.2, 1e-12);
+  EXPECT_NEAR(lists.near_pairs[0].overlap, -0.3, 1e-12);
+  // A gap limit of 0.3 or less drops it (the gap must be strictly below).
+  options.gap_limit = 0.29;
+  EXPECT_TRUE(find_contacts(cell, positions, diameters, options).near_pairs.empty());
+}
+
+// `pairs` pairs of unit spheres, each pair separated along the normal of a
+// cell face (so that the separation in that fractional coordinate is the
+// full centre distance over the face width) by 1 + g, g uniform in
+// (0.05, 0.95) * gap: every pair is a near pair, and wherever a grid-cell
+// boundary or the periodic boundary falls between the two, the first one
+// (lower index, the one that keeps the pair) has to reach past
+// 1 = r_i + R_class to find it. Half the pairs start within 1.5 of a face,
+// so many straddle the periodic boundary.
+void near_pairs_along_face_normals(const PeriodicCell& cell, int pairs, double gap,
+                                   std::uint64_t seed, std::vector<Vec3>& positions,
+                                   std::vector<double>& diameters) {
+  physics::RandomStream stream(seed);
+  const Vec3 normals[3] = {cross(cell.b(), cell.c()), cross(cell.c(), cell.a()),
+                           cross(cell.a(), cell.b())};
+  const Vec3 widths = cell.perpendicular_widths();
+  for (int p = 0; p < pairs; ++p) {
+    const int axis = p % 3;
+    Vec3 s = {stream.uniform01(), stream.uniform01(), stream.uniform01()};
+    if (p % 2 == 1) s[axis] = 1.0 - 1.5 * stream.uniform01() / widths[axis];
+    const Vec3 first = cell.to_cartesian(s);
+    const double distance = 1.0 + gap * (0.05 + 0.9 * stream.uniform01());
+    const double scale = distance / norm(normals[axis]);
+    const Vec3 step = {scale * normals[axis][0], scale * normals[axis][1],
+                       scale * normals[axis][2]};
+    positions.push_back(first);
+    positions.push_back(add(first, step));
+    diameters.push_back(1.0);
+    diameters.push_back(1.0);
+  }
+}
+
+TEST(FindContacts, NearPairsAcrossGridCellsAndThePeriodicBoundaryInACube) {
+  const PeriodicCell cell = PeriodicCell::cube(12.0);
+  std::vector<Vec3> positions;
+  std::vector<double> diameters;
+  near_pairs_along_face_normals(cell, 300, 0.4, 31, positions, diameters);
+  ContactSearchOptions options;
+  options.gap_limit = 0.4;
+  const ContactLists got = find_contacts(cell, positions, diameters, options);
+  const ContactLists want = brute_force(cell, positions, diameters, 0.4, 1);
+  EXPECT_GE(want.near_pairs.size(), 300u);  // every built pair, and a few chance ones
+  expect_same_pairs(got.contacts, want.contacts);
+  expect_same_pairs(got.near_pairs, want.near_pairs);
+  int across_boundary = 0;
+  for (const Contact& pair : want.near_pairs) {
+    if (pair.image != ImageIndex{0, 0, 0}) ++across_boundary;
+  }
+  EXPECT_GT(across_boundary, 50);
+}
+
+TEST(FindContacts, NearPairsAcrossGridCellsAndThePeriodicBoundaryInTiltedCells) {
+  // Positive and negative tilts; the second cell has tilts beyond LAMMPS's
+  // limits, so its face widths are far below its edge lengths.
+  CellShape moderate;
+  moderate.lx = 12.0;
+  moderate.ly = 11.0;
+  moderate.lz = 13.0;
+  moderate.xy = 3.5;
+  moderate.xz = -4.0;
+  moderate.yz = 2.5;
+  CellShape strong;
+  strong.lx = 10.0;
+  strong.ly = 12.0;
+  strong.lz = 11.0;
+  strong.xy = -8.0;
+  strong.xz = 7.0;
+  strong.yz = -9.0;
+  std::uint64_t seed = 5;
+  for (const PeriodicCell& cell :
+       {PeriodicCell({1.0, -2.0, 0.5}, moderate), PeriodicCell({-3.0, 0.0, 4.0}, strong)}) {
+    std::vector<Vec3> positions;
+    std::vector<double> diameters;
+    near_pairs_along_face_normals(cell, 240, 0.5, seed++, positions, diameters);
+    ContactSearchOptions options;
+    options.gap_limit = 0.5;
+    const ContactLists got = find_contacts(cell, positions, diameters, options);
+    const ContactLists want = brute_force(cell, positions, diameters, 0.5, 2);
+    EXPECT_GE(want.near_pairs.size(), 240u);
+    expect_same_pairs(got.contacts, want.contacts);
+    expect_same_pairs(got.near_pairs, want.near_pairs);
+  }
+}
+
 TEST(FindContacts, RejectsBadInput) {
   const PeriodicCell cell = PeriodicCell::cube(10.0);
   EXPECT_THROW(find_contacts(cell, {{0, 0, 0}}, {1.0, 2.0}), std::invalid_argument);
