@@ -92,6 +92,12 @@ CASES = [
     ("coarse_pair_with_fines", [10.0, 6.0, 0.5], [0.45, 0.45, 0.10], 0.361),
     ("thesis_packing0_five_classes", [214.0, 68.0, 41.0, 16.0, 12.0],
      [0.47, 0.47, 0.04, 0.01, 0.01], 0.361),
+    # Around the critical entrance ratio r_c = 0.154: just below it the fines
+    # are outside the coarse class's mixture (filling/occupation terms), at
+    # it (ratio >= r_c) and just above they mix with it (c and d terms).
+    ("critical_ratio_below_0.152", [1.0, 0.152], [0.7, 0.3], 0.361),
+    ("critical_ratio_at_0.154", [1.0, 0.154], [0.7, 0.3], 0.361),
+    ("critical_ratio_above_0.156", [1.0, 0.156], [0.7, 0.3], 0.361),
 ]
 
 

@@ -128,6 +128,44 @@ TEST(LmpmReference, BinaryBelowTheCriticalEntranceRatio) {
   EXPECT_EQ(result.controlling_mixture, std::vector<std::size_t>({1}));
 }
 
+// tests/data/lmpm_reference.py, cases critical_ratio_*: a binary blend with
+// size ratio just below, at and just above the critical entrance ratio
+// r_c = 0.154. Below it the fines fill the coarse skeleton (own controlling
+// mixtures, the fines control); from r_c on (ratio >= r_c) the two classes
+// form one mixture with c and d terms, a jump of 0.0148 in phi. Guards the
+// value of kLmpmCriticalEntranceRatio (0.15 puts 0.152 inside the mixture:
+// phi = 0.774757) and the >= of the mixture rule (> drops the 0.154 case
+// into the unmixed branch).
+TEST(LmpmReference, BinaryJustBelowTheCriticalEntranceRatio) {
+  const LmpmResult result = lmpm_packing_fraction({1.0, 0.152}, {0.7, 0.3}, 0.361);
+  EXPECT_NEAR(*result.partial_specific_volumes[0], 1.164446366543, 1e-11);
+  EXPECT_NEAR(*result.partial_specific_volumes[1], 1.267503273145, 1e-11);
+  EXPECT_NEAR(result.packing_fraction, 0.788952597747, 1e-11);
+  EXPECT_EQ(result.controlling_class, 1u);
+  EXPECT_EQ(result.controlling_mixture, std::vector<std::size_t>({1}));
+}
+
+TEST(LmpmReference, BinaryAtTheCriticalEntranceRatio) {
+  const LmpmResult result = lmpm_packing_fraction({1.0, 0.154}, {0.7, 0.3}, 0.361);
+  EXPECT_NEAR(*result.partial_specific_volumes[0], 1.291752260522, 1e-11);
+  EXPECT_NEAR(*result.partial_specific_volumes[1], 1.291752260522, 1e-11);
+  EXPECT_NEAR(result.packing_fraction, 0.774142248914, 1e-11);
+  EXPECT_EQ(result.controlling_class, 0u);  // a tie goes to the coarsest class
+  EXPECT_EQ(result.controlling_mixture, std::vector<std::size_t>({0, 1}));
+}
+
+TEST(LmpmReference, BinaryJustAboveTheCriticalEntranceRatio) {
+  const LmpmResult result = lmpm_packing_fraction({1.0, 0.156}, {0.7, 0.3}, 0.361);
+  EXPECT_NEAR(result.specific_volume, 1.292783371998, 1e-11);
+  EXPECT_NEAR(result.packing_fraction, 0.773524800566, 1e-11);
+  EXPECT_EQ(result.controlling_mixture, std::vector<std::size_t>({0, 1}));
+}
+
+TEST(LmpmReference, TheCriticalEntranceRatioIsTheYuStandishValue) {
+  // 2/sqrt(3) - 1 = 0.1547, rounded down to 0.154 by Yu & Standish (1991).
+  EXPECT_EQ(kLmpmCriticalEntranceRatio, 0.154);
+}
+
 // By hand: d = (2, 1), X = (0.7, 0.3), n0 = 0.361: one mixture, rho0 = 0.639.
 //   V_mix = 1/0.639 + 0.7 * 0.3 * (c(0.5) + d(0.5) * (0.7 - 0.3))
 //         = 1.564945 + 0.21 * (-0.339040 - 0.064220 * 0.4) = 1.488352
