@@ -35,12 +35,35 @@ TEST(Lognormal, IntervalProbabilityOfTheMedian) {
 
 TEST(RandomStream, SameSeedSameNumbers) {
   RandomStream a(12345), b(12345), c(12346);
+  int differing = 0;
   for (int i = 0; i < 100; ++i) {
     const double x = a.standard_normal();
     EXPECT_EQ(x, b.standard_normal());
-    (void)c;
+    if (x != c.standard_normal()) ++differing;
   }
+  // A neighbouring seed gives another sequence (all 100 differ).
+  EXPECT_EQ(differing, 100);
   EXPECT_NE(RandomStream(1).uniform01(), RandomStream(2).uniform01());
+}
+
+// The numbers themselves, from the separate implementation of the engine
+// and both transforms in tests/data/random_stream_reference.py (which first
+// checks its engine against the standard's 10000th output of mt19937_64).
+// Guards the platform independence the stream promises: the engine, the
+// 53-bit conversion (>> 11, 2^-53) and the order in which the polar method
+// hands out u and its spare v.
+TEST(RandomStream, NumbersMatchAnIndependentImplementation) {
+  EXPECT_DOUBLE_EQ(RandomStream(1).uniform01(), 0.13387664401253263);
+  EXPECT_DOUBLE_EQ(RandomStream(2).uniform01(), 0.9036040261939943);
+  RandomStream a(12345), c(12346);
+  const double want_a[4] = {-1.6851782669497068, -1.1784196917749634, 1.8328707475822874,
+                            0.5781268474489519};
+  const double want_c[4] = {0.0903751786419826, -1.2859300462365368, -1.3093062285996908,
+                            2.4338261801510015};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(a.standard_normal(), want_a[k], 1e-14) << k;
+    EXPECT_NEAR(c.standard_normal(), want_c[k], 1e-14) << k;
+  }
 }
 
 TEST(RandomStream, NormalVariatesHaveUnitMomentsWithinSamplingError) {

@@ -152,7 +152,26 @@ TEST(SplitCount, LargestRemainderSumsExactly) {
 namespace ppipe::physics {
 namespace {
 
-TEST(MassFractionBalance, FixedCountReproducesTableE6InOrderOfMagnitude) {
+// What the sampling promises with 2500 particles of component 1 fixed and
+// tolerance 1e-3: every mass M_k = (w_k / w_1) M_1 within a relative 2e-3
+// (two fractions, each within 1e-3). With E[d^3] = m^3 (1 + cv^2)^3 for a
+// lognormal of mean m and coefficient of variation cv, the expected count is
+//   E[N_k] = 2500 (w_k / w_1) rho_1 E[d_1^3] / (rho_k E[d_k^3])
+// = 125917, 2500, 77510, 29409, 370688. N_k fluctuates through the sample
+// means of d^3: relative sd sigma_k = sqrt(c_1^2 / 2500 + c_k^2 / E[N_k]),
+// c_k = sqrt(exp(9 s_k^2) - 1) the cv of d_k^3 (at most 0.0027, component 0).
+// So |N_k / E[N_k] - 1| < 2e-3 + 5 sigma_k (<= 1.6 %). Table E.6 is one
+// such sample of the thesis: its counts lie within 0.52 % of E[N_k], so the
+// sample is within 2.2 % of the table; 2.5 % is asserted.
+// Polydispersity d_max / d_min: the largest diameter is that of 2500 draws
+// of component 1, the smallest that of 370688 draws of component 4 (and
+// 125917 of component 0). Their order-statistic distributions,
+// P(min <= x) = 1 - prod_k (1 - F_k(x))^N_k and P(max <= x) = prod_k F_k(x)^N_k,
+// put min in [2.66, 4.74] and max in [221.5, 230.9] with probability
+// 1 - 1e-5 each, so d_max / d_min in [46.7, 86.8] (median 54.4; the
+// table's 53 inside). Guards the fixed count, the balancing against it and
+// the lognormal parameters of each component.
+TEST(MassFractionBalance, FixedCountReproducesTableE6) {
   // Thesis Table E.6, packing 0: 2500 plastic-filler particles, tolerance
   // 1e-3: 125362 / 2500 / 77108 / 29291 / 370101 particles (604362 in all),
   // polydispersity 53.
@@ -162,15 +181,34 @@ TEST(MassFractionBalance, FixedCountReproducesTableE6InOrderOfMagnitude) {
   const auto sample = sample_particles(request, stream);
   ASSERT_TRUE(sample.tolerance_reached);
   EXPECT_EQ(sample.count_per_component[1], 2500u);
+  const double mean[] = {16, 214, 68, 41, 12}, sd[] = {4.22, 2.82, 5.65, 2.83, 2.74};
+  const double rho[] = {1291, 1562, 1539, 1585, 1092}, w[] = {0.01, 0.47, 0.47, 0.04, 0.01};
+  auto third_moment = [&](std::size_t k) {
+    const double cv2 = sd[k] * sd[k] / (mean[k] * mean[k]);
+    return std::pow(mean[k], 3) * std::pow(1 + cv2, 3);
+  };
+  auto cv_of_cube = [&](std::size_t k) {
+    const double s2 = std::log(1 + sd[k] * sd[k] / (mean[k] * mean[k]));
+    return std::sqrt(std::exp(9 * s2) - 1);
+  };
   const double table[] = {125362, 2500, 77108, 29291, 370101};
   for (std::size_t k = 0; k < 5; ++k) {
-    const double ratio = static_cast<double>(sample.count_per_component[k]) / table[k];
-    EXPECT_GT(ratio, 0.5) << k;  // "in order of magnitude", and in fact within a factor 2
-    EXPECT_LT(ratio, 2.0) << k;
+    const double expected = 2500 * (w[k] / w[1]) * rho[1] * third_moment(1) /
+                            (rho[k] * third_moment(k));
+    const double sigma = std::sqrt(cv_of_cube(1) * cv_of_cube(1) / 2500 +
+                                   cv_of_cube(k) * cv_of_cube(k) / expected);
+    const double n = static_cast<double>(sample.count_per_component[k]);
+    EXPECT_LT(std::abs(n / expected - 1), 2e-3 + 5 * sigma) << k;
+    EXPECT_LT(std::abs(table[k] / expected - 1), 0.0053) << k;  // the table's own scatter
+    EXPECT_LT(std::abs(n / table[k] - 1), 0.025) << k;
   }
   const auto [lo, hi] = std::minmax_element(sample.diameters_um.begin(), sample.diameters_um.end());
-  EXPECT_GT(*hi / *lo, 53.0 / 3);
-  EXPECT_LT(*hi / *lo, 53.0 * 3);
+  EXPECT_GT(*lo, 2.66);
+  EXPECT_LT(*lo, 4.74);
+  EXPECT_GT(*hi, 221.5);
+  EXPECT_LT(*hi, 230.9);
+  EXPECT_GT(*hi / *lo, 46.7);
+  EXPECT_LT(*hi / *lo, 86.8);
 }
 
 TEST(MassFractionBalance, TooSmallFixedCountIsRefused) {

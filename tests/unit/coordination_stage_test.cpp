@@ -48,13 +48,27 @@ TEST(CoordinationStage, MatrixDistributionAndSizeClassesByHand) {
   const int particles[3] = {1, 2, 3};
   const auto matrix = testing::table(stage, result, "coordination_matrix");
   ASSERT_EQ(matrix.size(), 9u);
+  double got[3][3] = {};
+  int got_particles[3] = {};
   for (const auto& row : matrix) {
     const int i = row.at("component_i").get<int>(), j = row.at("component_j").get<int>();
     EXPECT_NEAR(row.at("coordination").get<double>(), expected[i][j], 1e-15) << i << "," << j;
     EXPECT_EQ(row.at("contacts").get<int>(), contacts[i][j]);
     EXPECT_EQ(row.at("particles_i").get<int>(), particles[i]);
-    // Rows balance: N_i Z_ij = N_j Z_ji = M_ij.
-    EXPECT_NEAR(particles[i] * expected[i][j], particles[j] * expected[j][i], 1e-15);
+    got[i][j] = row.at("coordination").get<double>();
+    got_particles[i] = row.at("particles_i").get<int>();
+  }
+  // The stage's rows balance: N_i Z_ij = N_j Z_ji = M_ij off the diagonal,
+  // and N_i Z_ii = 2 M_ii (a contact within component i counts at both
+  // ends), on the values it wrote: a matrix normalised by N_j instead of
+  // N_i, or a diagonal counted once, breaks it.
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(got_particles[i] * got[i][j], got_particles[j] * got[j][i], 1e-12)
+          << i << "," << j;
+      EXPECT_NEAR(got_particles[i] * got[i][j], (i == j ? 2 : 1) * contacts[i][j], 1e-12)
+          << i << "," << j;
+    }
   }
   EXPECT_EQ(matrix[3].at("name_i"), "filler");
   EXPECT_EQ(matrix[3].at("name_j"), "API");

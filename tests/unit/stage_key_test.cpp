@@ -52,8 +52,11 @@ TEST(KeyText, LabelledLinesAndDigest) {
   EXPECT_EQ(text,
             "ppipe-key 1\nstage place\nversion 3\nparam placement.phi0 0.05\n"
             "input sample 0123456789abcdef0123456789abcdef\nseed 42\n");
-  EXPECT_EQ(key_from_text(text).size(), 32u);
-  EXPECT_EQ(key_from_text(text), key_from_text(text));
+  // XXH3-128 of the text's bytes, high half first, as the reference tool
+  // prints it: printf '<the text above>' | xxhsum -H2. Guards the digest
+  // (algorithm, seed, byte order of the halves) and that the key is taken
+  // of the text exactly, with no trimming or re-encoding.
+  EXPECT_EQ(key_from_text(text), "c82ba161b62d97a6885d238e624255f9");
   input.seed = 43;
   EXPECT_NE(key_from_text(key_text(input)), key_from_text(text));
 }
