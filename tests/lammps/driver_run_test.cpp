@@ -78,7 +78,16 @@ TEST_F(CompressedScene, CompressionReachesItsExitRuleJammed) {
   EXPECT_NEAR(last.pressure, 1e-6, 0.05e-6);
   EXPECT_NEAR(last.virial_pressure, last.pressure, 1e-3 * last.pressure);
   EXPECT_FALSE(s.at("resumed").get<bool>());
-  EXPECT_EQ(s.at("exit_criteria_bits").get<int>() & 3, s.at("exit_criteria_bits").get<int>());
+  // The rule is "cundall AND pressure_ratio": at the exit both hold, and
+  // the criteria that fired are those of the two that became true at the
+  // last check, so the bits are 1, 2 or 3 (cundall = 1, pressure_ratio =
+  // 2), never 0, and the names say the same.
+  const int bits = s.at("exit_criteria_bits").get<int>();
+  EXPECT_TRUE(bits == 1 || bits == 2 || bits == 3) << bits;
+  const std::string fired = bits == 1 ? "cundall" : bits == 2 ? "pressure_ratio"
+                                                              : "cundall+pressure_ratio";
+  EXPECT_EQ(s.at("exit_criteria").get<std::string>(), fired);
+  EXPECT_EQ(s.at("satisfied_criteria").get<std::string>(), "cundall+pressure_ratio");
 
   // run.h5: a row every 5 000 steps from step 0, and the final contact list.
   store::Hdf5Reader run(dir_->path() / kRunFileName);
@@ -90,9 +99,20 @@ TEST_F(CompressedScene, CompressionReachesItsExitRuleJammed) {
             static_cast<std::size_t>(last.contacts));
   const RunFinalState final_state = read_run_final_state(dir_->path() / kRunFileName);
   EXPECT_EQ(final_state.size(), 200u);
-  EXPECT_GT(
-      final_state.box_h[1] * final_state.box_h[1] + final_state.box_h[2] * final_state.box_h[2],
-      0.0);  // the tilts moved: all six degrees of freedom are free
+  // H is upper triangular (LAMMPS's convention), and each of the three
+  // tilts xy, xz, yz moved away from the cubic start: all six degrees of
+  // freedom are free (a barostat coupling only x, y, z, or only some
+  // tilts, leaves one at zero).
+  const auto& h = final_state.box_h;
+  EXPECT_EQ(h[3], 0.0);
+  EXPECT_EQ(h[6], 0.0);
+  EXPECT_EQ(h[7], 0.0);
+  for (const double tilt : {h[1], h[2], h[5]}) EXPECT_GT(std::abs(tilt), 1e-6 * h[0]) << tilt;
+  // The box volume det H = lx ly lz holds the solid volume at the reported
+  // packing fraction: phi = sum(pi/6 d^3) / (lx ly lz).
+  double solid = 0.0;
+  for (const double d : final_state.diameters) solid += 3.14159265358979323846 / 6.0 * d * d * d;
+  EXPECT_NEAR(solid / (h[0] * h[4] * h[8]), last.packing_fraction, 1e-6);
 }
 
 // The same adhesion, from the same start, once per neighbour-list style.
@@ -205,7 +225,14 @@ TEST(DriverRun, TwoMpiRanksRunTheSameStage) {
     FAIL() << "10 000 steps cannot reach the exit rule";
   } catch (const stages::StageFailure& failure) {
     EXPECT_TRUE(failure.physically_invalid()) << failure.what();
-    EXPECT_NE(std::string(failure.what()).find("max_steps"), std::string::npos) << failure.what();
+    // The step limit reached after a check, with the values of that check
+    // (not "no exit within max_steps", which is the limit reached before
+    // any chunk could run).
+    const std::string what = failure.what();
+    EXPECT_NE(what.find("exit criteria not reached within max_steps = 10000 (C = "),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(what.find("no exit within max_steps"), std::string::npos) << what;
   }
   const auto outcome = read_driver_outcome(dir / kOutcomeFileName);
   ASSERT_TRUE(outcome);

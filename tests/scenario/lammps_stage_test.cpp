@@ -106,10 +106,22 @@ TEST(LammpsStages, CompressThenAdhereEndToEnd) {
   EXPECT_LT(result(store, 1, "compress", "PR"), 1e-4);
   EXPECT_LT(result(store, 1, "compress", "max_relative_overlap"), 1e-2);
   EXPECT_NEAR(result(store, 1, "compress", "Z_nr"), 6.0, 0.5);
-  EXPECT_GT(result(store, 1, "compress", "atom_steps_per_second"), 0.0);
+  // Throughput: 200 atoms times the steps over the time inside LAMMPS's
+  // loop (an unresumed run: all its steps ran in this attempt). Guards the
+  // atom count and the clock the rate is taken over (wall time, which
+  // includes start-up, is longer).
+  const double steps = result(store, 1, "compress", "steps");
+  const double loop_seconds = result(store, 1, "compress", "lammps_seconds");
+  ASSERT_GT(loop_seconds, 0.0);
+  EXPECT_NEAR(result(store, 1, "compress", "atom_steps_per_second") / (200 * steps / loop_seconds),
+              1.0, 1e-3);
   EXPECT_EQ(result(store, 1, "compress", "resumed"), 0.0);
   EXPECT_LT(result(store, 1, "adhere", "zero_contact_fraction"), 0.01);
-  EXPECT_GT(result(store, 1, "adhere", "released_particles"), 0.0);
+  // The adhere stage releases exactly the particles that the compression
+  // left without a contact: 200 times its zero-contact fraction.
+  const double released = result(store, 1, "adhere", "released_particles");
+  EXPECT_NEAR(released, 200 * result(store, 1, "compress", "zero_contact_fraction"), 1e-3);
+  EXPECT_GT(released, 0.0);
   const auto exits = ppipe({"query", "--store", store.string(), "--csv",
                             "SELECT criterion, satisfied FROM compress_exit_criteria "
                             "ORDER BY criterion"});

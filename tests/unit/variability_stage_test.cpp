@@ -126,7 +126,35 @@ TEST(VariabilityStage, RecoversTheSpreadLawAndCountsTheExcluded) {
   const double d_n = scalar(result, "d_n");
   EXPECT_NEAR(scalar(result, "n_for_target_sigma"), (d_n / 1e-3) * (d_n / 1e-3), 1e-6);
   EXPECT_LT(scalar(result, "n_for_target_sigma_ci_low"), scalar(result, "n_for_target_sigma"));
-  EXPECT_GT(scalar(result, "d_star"), 0.0);
+  // The scale factors are weighted least squares through the origin,
+  // d = sum w o m / sum w m^2 with w = (M - 1) / m^2 (fit_weighting
+  // "relative"), that is the (M - 1)-weighted mean of observed / model.
+  // Recomputed here from the table's own columns: guards which spread is
+  // fitted to which model, and the weights.
+  auto weighted_ratio = [&](const char* model) {
+    double numerator = 0, denominator = 0;
+    for (const auto& row : rows) {
+      const double w = row.at("replicates").get<double>() - 1;
+      numerator += w * row.at("sigma_sim").get<double>() / row.at(model).get<double>();
+      denominator += w;
+    }
+    return numerator / denominator;
+  };
+  const double d_star = scalar(result, "d_star");
+  EXPECT_NEAR(d_star, weighted_ratio("sigma_lmpm"), 1e-12 * d_star);
+  EXPECT_NEAR(scalar(result, "d_star_bins"), weighted_ratio("sigma_lmpm_bins"), 1e-12 * d_star);
+  EXPECT_NEAR(scalar(result, "d_star_mc"), weighted_ratio("sigma_mc"), 1e-12 * d_star);
+  double d_n_numerator = 0, d_n_denominator = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const double w = rows[i].at("replicates").get<double>() - 1;
+    d_n_numerator += w * rows[i].at("sigma_sim").get<double>() * std::sqrt(double(counts[i]));
+    d_n_denominator += w;
+    // The model spread scaled by d*: the column the thesis plots against
+    // sigma_sim (Fig. 4.14).
+    EXPECT_NEAR(rows[i].at("dstar_sigma_lmpm").get<double>(),
+                d_star * rows[i].at("sigma_lmpm").get<double>(), 1e-15);
+  }
+  EXPECT_NEAR(d_n, d_n_numerator / d_n_denominator, 1e-12 * d_n);
   EXPECT_GT(scalar(result, "d_star_cov"), 0.0);
   EXPECT_LT(scalar(result, "d_star_p2_5"), scalar(result, "d_star_p97_5"));
   EXPECT_EQ(testing::table(stage, result, "variability_dstar").size(), 200u);
