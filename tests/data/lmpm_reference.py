@@ -98,6 +98,11 @@ CASES = [
     ("critical_ratio_below_0.152", [1.0, 0.152], [0.7, 0.3], 0.361),
     ("critical_ratio_at_0.154", [1.0, 0.154], [0.7, 0.3], 0.361),
     ("critical_ratio_above_0.156", [1.0, 0.156], [0.7, 0.3], 0.361),
+    # tests/unit/lmpm_stage_test.cpp: the sample {10, 12 | 3, 4, 2.5} um by
+    # component means and by two equal-count bins (d^3 sums / 2834.625).
+    ("stage_sample_components", [11.0, 19.0 / 6.0],
+     [2728 / 2834.625, 106.625 / 2834.625], 0.361),
+    ("stage_sample_two_bins", [2.75, 26.0 / 3.0], [42.625 / 2834.625, 2792 / 2834.625], 0.361),
 ]
 
 

@@ -115,6 +115,12 @@ TEST_P(AdhesiveModel, FollowsJkrOnApproachAndRetractionToMinusDeltaC) {
   EXPECT_NEAR(last->normal_force / fc, -5.0 / 9.0, 0.02);
   // Pull-off force: the most tensile force on the way is F_c = 3 pi gamma R*.
   EXPECT_NEAR(r.most_tensile_force / fc, -1.0, 1e-4);
+  // The same landmarks in numbers known without the model's code:
+  // F_c = 3 pi * 0.01 * 0.25 = 0.0235619, and the tear-off overlap
+  // delta_c = 3/4 (pi^2 (2 gamma)^2 R* / E*^2)^(1/3)
+  //         = 0.75 * (pi^2 * 4e-4 * 0.25 / 6.25)^(1/3) = 0.0405385.
+  EXPECT_NEAR(r.most_tensile_force, -0.0235619449019, 1e-4 * 0.0235619449019);
+  EXPECT_NEAR(r.release_overlap, -0.0405385153510, 2e-3 * 0.0405385153510);
 }
 
 TEST_P(AdhesiveModel, UnlikeSpheresUseTheirEffectiveRadius) {
@@ -129,6 +135,12 @@ TEST_P(AdhesiveModel, UnlikeSpheresUseTheirEffectiveRadius) {
     const double expected = physics::jkr_normal_force(contact, overlap);
     EXPECT_NEAR(scene.static_normal_force(overlap), expected, 1e-9 * std::abs(expected)) << overlap;
   }
+  // At zero overlap JKR pulls with 8/9 of the pull-off force
+  // F_c = 3 pi gamma R* (surface energy gamma per surface, work of
+  // adhesion 2 gamma): R* = 0.5 * 2 / 2.5 = 0.4, so
+  // F(0) = -8/9 * 3 pi * 0.01 * 0.4 = -0.0335103. Guards the effective
+  // radius of an unlike pair (R* = 0.25 or 1 gives -0.0209 or -0.0838).
+  EXPECT_NEAR(scene.static_normal_force(0.0), -0.033510321638291, 1e-10);
 }
 
 // The contact memory survives a checkpoint: two spheres brought into

@@ -82,6 +82,30 @@ TEST(PackingMonitor, ContactAcrossTheBoundaryOfATiltedCell) {
   EXPECT_NEAR(a.cundall, 1.0, 1e-12);
 }
 
+// A bonded pair just inside the tear-off gap delta_c pulls with the JKR
+// tear-off force 5/9 F_c, F_c = 3 pi gamma R* (gamma per surface):
+// 5/9 * 3 pi * 0.01 * 0.25 = 0.0130900; delta_c = 3/4 (pi^2 (2 gamma)^2 R* /
+// E*^2)^(1/3) = 0.0405385. Near -delta_c the contact radius goes as the
+// square root of the distance to it, so a gap 1e-11 delta_c short of it
+// is within about 1e-5 F_c of the landmark. Guards the bonded branch against a
+// wrong sign of the gap, a Hertz force (zero there) or the pull-off force.
+TEST(PackingMonitor, BondedForceAtTheTearOffGapIsFiveNinthsOfThePullOffForce) {
+  ContactSettings jkr = hertz();
+  jkr.model = ContactModel::Jkr;
+  jkr.surface_energy = 0.01;
+  const double reach = 0.04053851535095236;
+  const auto cell = geometry::PeriodicCell::cube(20.0);
+  const auto atoms = atoms_at({{2, 2, 2}, {3 + reach * (1 - 1e-11), 2, 2}}, {1, 1});
+  const PackingAnalysis a = analyse_packing(cell, atoms, jkr);
+  EXPECT_TRUE(a.lists.contacts.empty());
+  ASSERT_EQ(a.lists.near_pairs.size(), 1u);
+  ASSERT_EQ(a.bonded_force.size(), 1u);
+  EXPECT_NEAR(a.bonded_force[0], -0.013089969389957, 3e-5 * 0.0235619449019);
+  // Just outside the gap: no bond.
+  const auto apart = atoms_at({{2, 2, 2}, {3 + reach * (1 + 1e-9), 2, 2}}, {1, 1});
+  EXPECT_TRUE(analyse_packing(cell, apart, jkr).lists.near_pairs.empty());
+}
+
 TEST(PackingMonitor, JkrPairsWithinTearOffAreBondedNotContacts) {
   ContactSettings jkr = hertz();
   jkr.model = ContactModel::Jkr;

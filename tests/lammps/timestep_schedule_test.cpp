@@ -48,6 +48,12 @@ TEST(TimestepSchedule, ReferenceSpeedResolvesTheStiffestContact) {
   const double contact_speed =
       physics::hertz_impact_speed_for_overlap(kPi / 12.0, 0.25, kEStar, 5e-3);
   EXPECT_NEAR(timestep_reference_speed(s, kEStar, 1e-6, 1e-2), contact_speed, 1e-15);
+  // The same by hand: m* = pi/12, R* = 1/4, E* = 2.5, delta = 5e-3:
+  //   sqrt(16 * 2.5 * 0.5 * (5e-3)^2.5 / (15 * pi / 12))
+  //   = sqrt(20 * 1.76777e-6 / 3.92699) = sqrt(9.00316e-6) = 3.000527e-3.
+  // Guards the overlap (half the relative overlap of unit spheres) and the
+  // effective mass and radius the schedule hands to the impact speed.
+  EXPECT_NEAR(timestep_reference_speed(s, kEStar, 1e-6, 1e-2), 3.0005271472811e-3, 1e-15);
   EXPECT_EQ(timestep_reference_speed(s, kEStar, 0.3, 1e-2), 0.3);  // motion dominates
   s.resolve_contact_stiffness = false;
   EXPECT_EQ(timestep_reference_speed(s, kEStar, 1e-6, 1e-2), 1e-6);
@@ -73,6 +79,11 @@ TEST(TimestepSchedule, MeasuredSpeedWhenNoneIsAssumed) {
   s.initial_max_speed = 0.0;
   EXPECT_NEAR(scheduled_timestep(s, kEStar, 0, 0.02), physics::hertz_timestep(kEStar, 0.02, 10.0),
               1e-15);
+  // By hand (Eq. 3.1 with the default divisor 10, unit spheres):
+  //   2.865 / 10 * ((pi^2 / 18) / (2 * 0.02 * 2.5^2))^(1/5)
+  //   = 0.2865 * (0.548311 / 0.25)^0.2 = 0.2865 * 1.170085 = 0.335229.
+  // Guards the divisor and the measured speed reaching the formula.
+  EXPECT_NEAR(scheduled_timestep(s, kEStar, 0, 0.02), 0.33522937906392, 1e-13);
 }
 
 }  // namespace

@@ -41,6 +41,12 @@ TEST(LmpmStage, ComponentMeansAndTwoBinsByHand) {
   // Sorted 2.5, 3 | 4, 10, 12: means 2.75 and 26/3, d^3 sums 42.625 and 2792.
   EXPECT_NEAR(scalar(result, "phi_lmpm_bins"),
               library_phi({2.75, 26.0 / 3.0}, {42.625 / kTotal, 2792 / kTotal}, 0.361), 1e-14);
+  // The same two numbers from tests/data/lmpm_reference.py (cases
+  // stage_sample_components and stage_sample_two_bins), which does not go
+  // through the library: guards the stage's classes and fractions even if
+  // the library and the stage were wrong together.
+  EXPECT_NEAR(scalar(result, "phi_lmpm_components"), 0.655920191778, 1e-11);
+  EXPECT_NEAR(scalar(result, "phi_lmpm_bins"), 0.645189895874, 1e-11);
   EXPECT_EQ(scalar(result, "bins"), 2);
   EXPECT_EQ(scalar(result, "n0"), 0.361);
   // 19/6 / 11 = 0.29 >= r_c: both classes form one mixture, and on the tie
