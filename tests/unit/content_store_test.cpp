@@ -5,6 +5,9 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <functional>
+
+#include <nlohmann/json.hpp>
 
 #include "store/atomic_dir.h"
 #include "store/content_store.h"
@@ -97,6 +100,96 @@ TEST(ContentStore, MissingOrTruncatedFilesAreCorruption) {
   ASSERT_TRUE(store.publish(kKey, "k", "fake", 1));
   write_text(store.object_dir(kKey) / "manifest.json", "{not json");
   EXPECT_EQ(store.lookup(kKey), LookupResult::Corrupt);
+}
+
+// A published object whose manifest is rewritten by `edit`: the digests of
+// the files stay right, only the manifest's own fields change.
+void edit_manifest(const ContentStore& store, const std::function<void(nlohmann::json&)>& edit) {
+  const fs::path file = store.object_dir(kKey) / "manifest.json";
+  nlohmann::json manifest = nlohmann::json::parse(read_file(file));
+  edit(manifest);
+  write_text(file, manifest.dump(1));
+}
+
+void publish_one(ContentStore& store) {
+  write_text(store.prepare_output(kKey) / "data.bin", std::string(100, 'a'));
+  ASSERT_TRUE(store.publish(kKey, "k", "fake", 1));
+}
+
+// Guards the manifest's key and format checks (either dropped, a copied or
+// old-format object would be used).
+TEST(ContentStore, ManifestOfAnotherKeyOrFormatIsCorruption) {
+  TempDir dir;
+  ContentStore store(dir.path());
+  publish_one(store);
+  // Rewriting the manifest unchanged keeps the object valid: the checks
+  // below fail on the field, not on the rewrite.
+  edit_manifest(store, [](nlohmann::json&) {});
+  ASSERT_EQ(store.lookup(kKey), LookupResult::Valid);
+
+  // An object copied under another key's name (the manifest names its own key).
+  edit_manifest(store, [](nlohmann::json& m) { m["key"] = "ffffffffffffffffffffffffffffffff"; });
+  EXPECT_EQ(store.lookup(kKey), LookupResult::Corrupt);
+
+  publish_one(store);
+  edit_manifest(store, [](nlohmann::json& m) { m["format"] = kManifestFormatVersion + 1; });
+  EXPECT_EQ(store.lookup(kKey), LookupResult::Corrupt);
+
+  publish_one(store);
+  edit_manifest(store, [](nlohmann::json& m) { m.erase("key"); });
+  EXPECT_EQ(store.lookup(kKey), LookupResult::Corrupt);
+}
+
+// Guards against skipping listed files that cannot be found (a check that
+// catches truncated files but lets a missing one through).
+TEST(ContentStore, DeletedFileIsCorruption) {
+  TempDir dir;
+  ContentStore store(dir.path());
+  publish_one(store);
+  fs::remove(store.object_dir(kKey) / "data.bin");
+  EXPECT_EQ(store.lookup(kKey), LookupResult::Corrupt);
+  // The key text is listed in the manifest too: losing it is corruption.
+  publish_one(store);
+  fs::remove(store.object_dir(kKey) / "key.txt");
+  EXPECT_EQ(store.lookup(kKey), LookupResult::Corrupt);
+}
+
+// An object is what its manifest lists: a file added to it later (an
+// editor's backup, a file manager's metadata) is not read by any stage and
+// does not make the object corrupt. Decided so; the listed files are still
+// checked one by one.
+TEST(ContentStore, ExtraFileInAnObjectIsIgnored) {
+  TempDir dir;
+  ContentStore store(dir.path());
+  publish_one(store);
+  write_text(store.object_dir(kKey) / "notes.txt", "added by hand");
+  EXPECT_EQ(store.lookup(kKey), LookupResult::Valid);
+  EXPECT_EQ(read_file(store.object_dir(kKey) / "notes.txt"), "added by hand");
+  // ... but not a listed file changed beside it.
+  write_text(store.object_dir(kKey) / "data.bin", std::string(100, 'b'));
+  EXPECT_EQ(store.lookup(kKey), LookupResult::Corrupt);
+}
+
+// Guards against a quarantine that reuses one name (replacing the copy
+// kept before) or gives up when the name is taken (leaving the corrupt
+// object in place, to be found again).
+TEST(ContentStore, SecondQuarantineOfTheSameKeyGetsTheNextNumber) {
+  TempDir dir;
+  ContentStore store(dir.path());
+  for (const char fill : {'1', '2', '3'}) {
+    write_text(store.prepare_output(kKey) / "data.bin", std::string(10, fill));
+    ASSERT_TRUE(store.publish(kKey, "k", "fake", 1));
+    fs::resize_file(store.object_dir(kKey) / "data.bin", 5);
+    EXPECT_EQ(store.lookup(kKey), LookupResult::Corrupt);
+    EXPECT_EQ(store.lookup(kKey), LookupResult::Missing);
+  }
+  // Each bad copy kept, none overwritten: .0 from the first, .2 from the third.
+  for (int n = 0; n < 3; ++n) {
+    const fs::path kept = dir.path() / "corrupt" / (kKey + "." + std::to_string(n)) / "data.bin";
+    ASSERT_TRUE(fs::exists(kept)) << n;
+    EXPECT_EQ(read_file(kept), std::string(5, static_cast<char>('1' + n))) << n;
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "corrupt" / (kKey + ".3")));
 }
 
 TEST(ContentStore, RefusesAStoreOfAnotherFormat) {

@@ -2,11 +2,19 @@
 // what is cached, what is skipped, and what lands in the database.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
 
 #include "pipeline/campaign_manifest.h"
 #include "pipeline/dry_run.h"
 #include "pipeline/in_process_executor.h"
+#include "pipeline/interrupt.h"
 #include "pipeline/orchestrator.h"
 #include "tests/support/fake_stages.h"
 #include "tests/support/temp_dir.h"
@@ -207,6 +215,205 @@ TEST_F(OrchestratorTest, SeedsDifferByReplicateAndStage) {
 namespace ppipe::pipeline {
 namespace {
 
+
+// An executor in front of the in-process one, to make a run go wrong at a
+// chosen point, deterministically.
+class ForwardingExecutor : public Executor {
+ public:
+  explicit ForwardingExecutor(Executor& inner) : inner_(inner) {}
+  std::size_t capacity() const override { return inner_.capacity(); }
+  std::size_t running() const override { return inner_.running(); }
+  void start(const Job& job) override {
+    dirs_[job.key] = {job.stage, job.job_dir};
+    inner_.start(job);
+  }
+  std::optional<JobOutcome> wait_for_one(std::chrono::milliseconds timeout) override {
+    auto outcome = inner_.wait_for_one(timeout);
+    if (outcome && after_) after_(*outcome, dirs_.at(outcome->key).first,
+                                  dirs_.at(outcome->key).second);
+    return outcome;
+  }
+  void cancel_all() override { inner_.cancel_all(); }
+  // Called with each outcome, its stage and its job folder, before the
+  // orchestrator sees it.
+  std::function<void(JobOutcome&, const std::string&, const fs::path&)> after_;
+
+ protected:
+  Executor& inner_;
+  std::map<std::string, std::pair<std::string, fs::path>> dirs_;
+};
+
+// Asks for an interrupt the first time the orchestrator waits, with every
+// started job still unreported: they are running when the flag is seen.
+class InterruptingExecutor final : public ForwardingExecutor {
+ public:
+  using ForwardingExecutor::ForwardingExecutor;
+  std::optional<JobOutcome> wait_for_one(std::chrono::milliseconds) override {
+    request_interrupt();
+    return std::nullopt;
+  }
+};
+
+class OrchestratorFailureTest : public OrchestratorTest {
+ protected:
+  template <typename Wrapper>
+  RunSummary run_through(const std::string& yaml, RunOptions options,
+                         const std::function<void(Wrapper&)>& setup = {}) {
+    auto registry = testing::make_fake_registry(log_);
+    const Recipe recipe = parse_recipe(yaml, (dir_ / "r.yaml").string(), *registry);
+    store::ContentStore store(dir_ / "store");
+    ResultsDatabase database(store.database_path(), *registry);
+    InProcessExecutor inner(*registry, 2);
+    Wrapper executor(inner);
+    if (setup) setup(executor);
+    StatusPrinter printer(stdout, false, /*quiet=*/true);
+    Orchestrator orchestrator(recipe, *registry, store, database, executor, printer);
+    return orchestrator.run(options);
+  }
+
+  // A run in which the stage `stage` succeeds but leaves `result_json`
+  // (nothing: none) as its result file.
+  RunSummary run_with_broken_result(const std::string& yaml, const std::string& stage,
+                                    const std::optional<std::string>& result_json) {
+    return run_through<ForwardingExecutor>(yaml, {}, [&](ForwardingExecutor& e) {
+      e.after_ = [stage, result_json](JobOutcome& outcome, const std::string& of,
+                                      const fs::path& job_dir) {
+        if (of != stage || outcome.status != JobStatus::Succeeded) return;
+        const fs::path result = job_dir / "out" / "result.json";
+        ASSERT_TRUE(fs::exists(result));
+        if (result_json) {
+          std::ofstream(result, std::ios::trunc) << *result_json;
+        } else {
+          fs::remove(result);
+        }
+      };
+    });
+  }
+
+  std::string first_key() {
+    return query_text("SELECT key FROM stage_runs WHERE stage = 'first'");
+  }
+  std::string query_text(const std::string& sql) {
+    auto registry = testing::make_fake_registry(log_);
+    store::ContentStore store(dir_ / "store");
+    ResultsDatabase database(store.database_path(), *registry);
+    auto query = database.connection().prepare(sql);
+    return query.step() ? query.column_text(0) : "";
+  }
+};
+
+// A stage that reports success without a result.json has not succeeded:
+// nothing is published, its dependents are skipped. Guards the try around
+// reading the result and publishing (a mutant that publishes first, or
+// records success on a missing file, leaves an object or a 'done' row).
+TEST_F(OrchestratorFailureTest, MissingResultFileFailsThePublish) {
+  const auto summary = run_with_broken_result(fake_recipe("outputs: [second]\n"), "first",
+                                              std::nullopt);
+  EXPECT_EQ(summary.ran, 0u);
+  EXPECT_EQ(summary.failed, 1u);
+  EXPECT_EQ(summary.skipped, 1u);  // second
+  EXPECT_EQ(summary.exit_code(), 1);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM stage_runs WHERE stage = 'first' AND status = 'failed' "
+                  "AND error LIKE 'could not publish the result: %'"),
+            1);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM stage_runs WHERE stage = 'second' AND status = 'skipped'"),
+            1);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM objects"), 0);
+  store::ContentStore store(dir_ / "store");
+  const std::string key = first_key();
+  ASSERT_EQ(key.size(), 32u);
+  EXPECT_EQ(store.lookup(key), store::LookupResult::Missing);
+}
+
+TEST_F(OrchestratorFailureTest, UnparsableResultFileFailsThePublish) {
+  const auto summary =
+      run_with_broken_result(fake_recipe("outputs: [first]\n"), "first", "{\"value\": ");
+  EXPECT_EQ(summary.ran, 0u);
+  EXPECT_EQ(summary.failed, 1u);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM stage_runs WHERE stage = 'first' AND status = 'failed' "
+                  "AND error LIKE 'could not publish the result: %parse error%'"),
+            1);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM objects"), 0);
+  // The next run, with nothing in the way, computes it afresh.
+  const auto again = run(fake_recipe("outputs: [first]\n"));
+  EXPECT_EQ(again.ran, 1u);
+  EXPECT_EQ(again.cached, 0u);
+}
+
+// Every member of a group failed: the group stage is not run over nothing,
+// it is skipped with the reason, and counted among the skipped.
+TEST_F(OrchestratorFailureTest, GroupWhoseMembersAllFailedIsSkipped) {
+  RunOptions keep_going;
+  keep_going.keep_going = true;
+  const auto summary =
+      run(fake_recipe("outputs: [tally]\nalpha: {fail: true}\nsweep:\n  replicates: 2\n"),
+          keep_going);
+  EXPECT_EQ(summary.failed, 2u);
+  EXPECT_EQ(summary.skipped, 1u);
+  EXPECT_EQ(summary.ran, 0u);
+  EXPECT_EQ(summary.not_started, 0u);
+  EXPECT_EQ(summary.exit_code(), 1);
+  EXPECT_EQ(std::count(started_.begin(), started_.end(), "tally"), 0);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM stage_runs WHERE stage = 'tally' AND status = 'skipped' "
+                  "AND error = 'every member scene failed'"),
+            1);
+}
+
+// A failure without --keep-going stops starting new work. Three replicates
+// on an executor of capacity 2: two firsts start (both fail), the third
+// first is ready but never started, and the tally still waits for it:
+// 2 not started. Guards both terms of not_started (ready and waiting).
+TEST_F(OrchestratorFailureTest, NotStartedCountsWhatAStopLeft) {
+  const auto summary =
+      run(fake_recipe("outputs: [tally]\nalpha: {fail: true}\nsweep:\n  replicates: 3\n"));
+  EXPECT_EQ(summary.failed, 2u);
+  EXPECT_EQ(summary.not_started, 2u);
+  EXPECT_EQ(summary.skipped, 0u);
+  EXPECT_EQ(summary.exit_code(), 1);
+  EXPECT_EQ(started_, (std::vector<std::string>{"first", "first"}));
+}
+
+// Ctrl-C: the running jobs are cancelled and recorded as interrupted,
+// nothing is published, the exit code is 130. The interrupt flag cannot be
+// cleared, so the run happens in a child process that reports its summary.
+TEST_F(OrchestratorFailureTest, InterruptRecordsTheRunningJobsAsInterrupted) {
+  const fs::path report = dir_ / "summary.txt";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    int code = 3;
+    try {
+      const auto s = run_through<InterruptingExecutor>(
+          fake_recipe("outputs: [second]\nsweep:\n  replicates: 3\n"), {});
+      std::ofstream(report) << s.ran << " " << s.failed << " " << s.skipped << " "
+                            << s.not_started << " " << s.interrupted << " " << s.exit_code();
+      code = 0;
+    } catch (...) {
+    }
+    ::_exit(code);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  std::ifstream in(report);
+  std::size_t ran = 9, failed = 9, skipped = 9, not_started = 9;
+  int interrupted = 0, exit_code = 0;
+  in >> ran >> failed >> skipped >> not_started >> interrupted >> exit_code;
+  EXPECT_EQ(ran, 0u);
+  EXPECT_EQ(failed, 0u);
+  EXPECT_EQ(skipped, 0u);
+  // The third first was ready, not started; the seconds waiting on their
+  // inputs are not counted once interrupted.
+  EXPECT_EQ(not_started, 1u);
+  EXPECT_EQ(interrupted, 1);
+  EXPECT_EQ(exit_code, 130);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM stage_runs WHERE stage = 'first' AND status = "
+                  "'interrupted' AND error = 'interrupted'"),
+            2);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM stage_runs WHERE status = 'interrupted'"), 2);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM objects"), 0);
+}
 
 class GroupStageTest : public OrchestratorTest {
  protected:

@@ -2,6 +2,10 @@
 // what is wrong; a valid recipe gets its defaults.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+#include <tuple>
+
 #include "pipeline/cli/commands.h"
 #include "pipeline/plan.h"
 #include "pipeline/recipe.h"
@@ -153,6 +157,110 @@ TEST(Recipe, NumberFractionsNeedACount) {
   text = replaced(text, "mass_fraction: 0.8", "number_fraction: 0.5");
   EXPECT_EQ(error_of(text),
             "blend.yaml:4:3: number fractions need sampling.target_n (how many particles)");
+}
+
+// The component rules, each with its exact message and the place it
+// points at (line 4 is the API component "  - {name: API, ...}": the map
+// opens at column 5, its name's value at column 12). Each guards its
+// branch of recipe.cpp: without it the recipe would be accepted (the
+// truncation case also guards >= against >).
+TEST(Recipe, ComponentNamesMustBeUniqueAndPlain) {
+  EXPECT_EQ(error_of(replaced(kValid, "name: filler", "name: API")),
+            "blend.yaml:5:12: component 'API' appears twice");
+  for (const char* bad : {"'A.PI'", "'A PI'", "'A[0]'"}) {
+    EXPECT_EQ(error_of(replaced(kValid, "name: API", std::string("name: ") + bad)),
+              "blend.yaml:4:12: a component name must be non-empty, without dots, spaces or "
+              "brackets")
+        << bad;
+  }
+}
+
+TEST(Recipe, ExactlyOneFractionPerComponent) {
+  EXPECT_EQ(error_of(replaced(kValid, "mass_fraction: 0.2,", "mass_fraction: 0.2, number_fraction: 0.5,")),
+            "blend.yaml:4:5: component 'API' needs exactly one of mass_fraction and "
+            "number_fraction");
+  EXPECT_EQ(error_of(replaced(kValid, " mass_fraction: 0.2,", "")),
+            "blend.yaml:4:5: component 'API' needs exactly one of mass_fraction and "
+            "number_fraction");
+}
+
+TEST(Recipe, OneKindOfFractionForTheWholeBlend) {
+  // Located at the components list (line 4, column 3).
+  EXPECT_EQ(error_of(replaced(kValid, "mass_fraction: 0.2", "number_fraction: 0.2")),
+            "blend.yaml:4:3: all components must give the same kind of fraction "
+            "(mass_fraction or number_fraction)");
+}
+
+TEST(Recipe, TruncationIntervalMustBeOpen) {
+  // min >= max is refused, min == max too (an interval without mass).
+  for (const char* limits : {"truncate_min_um: 20, truncate_max_um: 10,",
+                             "truncate_min_um: 10, truncate_max_um: 10,"}) {
+    EXPECT_EQ(error_of(replaced(kValid, "mean_um: 16,", std::string(limits) + " mean_um: 16,")),
+              "blend.yaml:4:3: component 'API': truncate_min_um must be below truncate_max_um")
+        << limits;
+  }
+  EXPECT_NO_THROW(
+      parse(replaced(kValid, "mean_um: 16,", "truncate_min_um: 9.99, truncate_max_um: 10, mean_um: 16,")));
+}
+
+TEST(Recipe, FixedCountOnlyWithMassFractions) {
+  std::string by_number = replaced(kValid, "mass_fraction: 0.2", "number_fraction: 0.2, count: 100");
+  by_number = replaced(by_number, "mass_fraction: 0.8", "number_fraction: 0.8");
+  by_number = replaced(by_number, "  tolerance: 1e-2\n", "  target_n: 1000\n");
+  EXPECT_EQ(error_of(by_number),
+            "blend.yaml:4:3: component 'API': a fixed count goes with mass fractions, not "
+            "number fractions");
+  // The same count with mass fractions is accepted.
+  EXPECT_NO_THROW(parse(replaced(kValid, "mass_fraction: 0.2", "mass_fraction: 0.2, count: 100")));
+}
+
+TEST(Recipe, APathSweptTwice) {
+  // The second mention, in zip (line 15, column 5), is the one reported.
+  const std::string twice =
+      replaced(kValid, "    placement.phi0: [0.05, 0.1]\n",
+               "    placement.phi0: [0.05, 0.1]\n  zip:\n    placement.phi0: [0.2, 0.3]\n");
+  EXPECT_EQ(error_of(twice), "blend.yaml:15:5: 'placement.phi0' is swept twice");
+}
+
+TEST(Recipe, UnreadableFileNamesTheFileWithoutALine) {
+  const std::string missing = "/nonexistent-ppipe-dir/blend.yaml";
+  try {
+    load_recipe(missing, stages::default_registry());
+    FAIL() << "no error for a missing file";
+  } catch (const RecipeError& e) {
+    EXPECT_EQ(std::string(e.what()), missing + ": cannot read the recipe file");
+  }
+}
+
+TEST(Recipe, GridTimesZipExpandsToEveryCombination) {
+  // grid phi0 x {0.05, 0.1}, zip (API mean, API std) x {(10, 3), (12, 4)}:
+  // 2 x 2 = 4 points, each with both zip values of one row together.
+  const std::string swept = replaced(
+      kValid, "    placement.phi0: [0.05, 0.1]\n",
+      "    placement.phi0: [0.05, 0.1]\n  zip:\n    components.API.mean_um: [10, 12]\n"
+      "    components.API.std_um: [3, 4]\n");
+  const Recipe r = parse(swept);
+  const auto points = sweep_points(r.sweep);
+  ASSERT_EQ(points.size(), 4u);
+  std::set<std::tuple<double, double, double>> seen;
+  for (const auto& point : points) {
+    std::map<std::string, double> values;
+    for (const auto& [path, value] : point) values[path] = value.get<double>();
+    ASSERT_EQ(values.size(), 3u);
+    const double mean = values.at("components.API.mean_um");
+    const double std_um = values.at("components.API.std_um");
+    EXPECT_TRUE((mean == 10 && std_um == 3) || (mean == 12 && std_um == 4)) << mean << " " << std_um;
+    seen.insert({values.at("placement.phi0"), mean, std_um});
+    // The point reaches the scene's parameters.
+    const auto params = scene_parameters(r, point);
+    EXPECT_EQ(params["components"][0]["mean_um"].get<double>(), mean);
+    EXPECT_EQ(params["components"][0]["std_um"].get<double>(), std_um);
+    EXPECT_EQ(params["placement"]["phi0"].get<double>(), values.at("placement.phi0"));
+  }
+  const std::set<std::tuple<double, double, double>> want = {
+      {0.05, 10, 3}, {0.05, 12, 4}, {0.1, 10, 3}, {0.1, 12, 4}};
+  EXPECT_EQ(seen, want);
+  EXPECT_EQ(expand_scenes(r).size(), 8u);  // 4 points x 2 replicates
 }
 
 TEST(Recipe, BadInputMapsToExitCodeTwo) {
