@@ -9,6 +9,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Line and branch coverage with gcc (tools/coverage.sh builds with it in a
+# separate build folder and prints the report).
+option(PPIPE_COVERAGE "Instrument the build for gcov coverage (gcc --coverage)" OFF)
+if(PPIPE_COVERAGE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    message(FATAL_ERROR "PPIPE_COVERAGE needs gcc (found ${CMAKE_CXX_COMPILER_ID})")
+  endif()
+  add_compile_options(--coverage -O0 -fno-inline)
+  add_link_options(--coverage)
+endif()
+
 # Every dependency is a Debian 12 package; docs/building.md says which.
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
