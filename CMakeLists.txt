@@ -25,6 +25,16 @@ if(PPIPE_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Line and branch coverage with gcc (tools/coverage.sh builds with it in a
+# separate build folder and prints the report).
+option(PPIPE_COVERAGE "Instrument the build for gcov coverage (gcc --coverage)" OFF)
+if(PPIPE_COVERAGE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    message(FATAL_ERROR "PPIPE_COVERAGE needs gcc (found ${CMAKE_CXX_COMPILER_ID})")
+  endif()
+  add_compile_options(--coverage -O0 -fno-inline)
+  add_link_options(--coverage)
+endif()
 
 # Every dependency is a Debian 12 package; docs/building.md says which.
 find_package(yaml-cpp CONFIG REQUIRED)
