@@ -10,8 +10,8 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 # AddressSanitizer and UndefinedBehaviorSanitizer for every target
-# (tools/test.sh runs the unit, physics and geometry suites with them); any
-# finding ends the test that made it.
+# (tools/sanitize-test.sh runs the unit, physics and geometry suites with
+# them); any finding ends the test that made it.
 option(PPIPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(PPIPE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The unit, physics and geometry suites built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (CMake option PPIPE_SANITIZE) in build-asan/.
-# Part of tools/test.sh; any finding fails the test that made it. Leak
+# Any finding fails the test that made it. Leak
 # detection is off: Open MPI and HDF5 keep allocations to the end of the
 # process on purpose, and would report them from every test.
 set -euo pipefail

@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
 # The second command in README.md: installs what is missing, builds, and
-# runs the whole test suite (GoogleTest through ctest) on all cores, then
-# the unit, physics and geometry suites again under AddressSanitizer and
-# UndefinedBehaviorSanitizer (tools/sanitize-test.sh, docs/stability.md).
+# runs the whole test suite (GoogleTest through ctest) on all cores. The
+# sanitizer run of the unit, physics and geometry suites is
+# tools/sanitize-test.sh (docs/stability.md).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/tools/install-deps.sh"
 "$here/tools/build.sh"
 cd "$here/build"
 ctest --output-on-failure -j"$(nproc 2>/dev/null || echo 2)" --timeout 600
-"$here/tools/sanitize-test.sh"
