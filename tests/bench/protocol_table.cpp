@@ -85,11 +85,17 @@ Error paired_error(const Values& variant, const Values& reference) {
   return e;
 }
 
-double mean_of(const Values& v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+// The mean over the replicates in `only` (the ones the errors are paired
+// over, so that costs and errors describe the same runs).
+double mean_of(const Values& v, const std::set<int>& only) {
   double sum = 0;
-  for (const auto& [r, x] : v) sum += x;
-  return sum / static_cast<double>(v.size());
+  std::size_t n = 0;
+  for (const auto& [r, x] : v) {
+    if (only.count(r) == 0) continue;
+    sum += x;
+    ++n;
+  }
+  return n == 0 ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(n);
 }
 
 struct Campaign {
@@ -164,14 +170,34 @@ std::map<std::string, Error> errors_of(const Campaign& variant, const Campaign& 
   return errors;
 }
 
-double value_mean(const Campaign& c, const std::string& stage, const std::string& name) {
+double value_mean(const Campaign& c, const std::string& stage, const std::string& name,
+                  const std::set<int>& only) {
   const auto it = c.results.find(stage + "/" + name);
-  return it == c.results.end() ? std::numeric_limits<double>::quiet_NaN() : mean_of(it->second);
+  return it == c.results.end() ? std::numeric_limits<double>::quiet_NaN()
+                               : mean_of(it->second, only);
 }
 
-double cpu_mean(const Campaign& c, const std::string& stage) {
+double cpu_mean(const Campaign& c, const std::string& stage, const std::set<int>& only) {
   const auto it = c.cpu_seconds.find(stage);
-  return it == c.cpu_seconds.end() ? std::numeric_limits<double>::quiet_NaN() : mean_of(it->second);
+  return it == c.cpu_seconds.end() ? std::numeric_limits<double>::quiet_NaN()
+                                   : mean_of(it->second, only);
+}
+
+// The replicates whose adhesion finished in this campaign and, when there
+// is one, in the reference too.
+std::set<int> finished_replicates(const Campaign& c, const Campaign* reference) {
+  std::set<int> done;
+  const auto it = c.results.find("adhere/phi");
+  if (it == c.results.end()) return done;
+  const Values* ref = nullptr;
+  if (reference) {
+    const auto r = reference->results.find("adhere/phi");
+    if (r != reference->results.end()) ref = &r->second;
+  }
+  for (const auto& [replicate, value] : it->second) {
+    if (!ref || ref->count(replicate)) done.insert(replicate);
+  }
+  return done;
 }
 
 std::string show(double v, const char* format = "{:.3g}") {
@@ -217,21 +243,24 @@ int main(int argc, char** argv) {
     if (ref != campaigns.end() && thesis != campaigns.end()) {
       bar = errors_of(thesis->second, ref->second);
     }
-    const double thesis_wall =
-        thesis == campaigns.end() ? std::numeric_limits<double>::quiet_NaN()
-                                  : value_mean(thesis->second, "compress", "wall_seconds") +
-                                        value_mean(thesis->second, "adhere", "wall_seconds");
+    const Campaign* reference = ref == campaigns.end() ? nullptr : &ref->second;
+    double thesis_wall = std::numeric_limits<double>::quiet_NaN();
+    if (thesis != campaigns.end()) {
+      const auto paired = finished_replicates(thesis->second, reference);
+      thesis_wall = value_mean(thesis->second, "compress", "wall_seconds", paired) +
+                    value_mean(thesis->second, "adhere", "wall_seconds", paired);
+    }
     for (const auto& variant : variants) {
       const Campaign& c = campaigns.at(scene + ":" + variant);
       const auto errors = ref == campaigns.end() ? std::map<std::string, Error>{}
                                                  : errors_of(c, ref->second);
-      const double compress_wall = value_mean(c, "compress", "wall_seconds");
-      const double adhere_wall = value_mean(c, "adhere", "wall_seconds");
+      const std::set<int> paired = finished_replicates(c, reference);
+      const double compress_wall = value_mean(c, "compress", "wall_seconds", paired);
+      const double adhere_wall = value_mean(c, "adhere", "wall_seconds", paired);
+      // Over each side's own paired replicates: the same seeds once both
+      // campaigns are complete.
       const double speedup = thesis_wall / (compress_wall + adhere_wall);
-      std::size_t replicates = 0;
-      if (const auto it = c.results.find("adhere/phi"); it != c.results.end()) {
-        replicates = it->second.size();
-      }
+      const std::size_t replicates = paired.size();
       bool within = !bar.empty() && variant != "reference";
       bool unbiased = !errors.empty() && variant != "reference";
       for (const auto& l : labels) {
@@ -245,16 +274,16 @@ int main(int argc, char** argv) {
         }
       }
       csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", scene, variant, replicates,
-                         compress_wall, adhere_wall, cpu_mean(c, "compress"),
-                         cpu_mean(c, "adhere"), value_mean(c, "compress", "steps"),
-                         value_mean(c, "adhere", "steps"),
-                         value_mean(c, "compress", "atom_steps_per_second"),
-                         value_mean(c, "adhere", "atom_steps_per_second"), speedup);
+                         compress_wall, adhere_wall, cpu_mean(c, "compress", paired),
+                         cpu_mean(c, "adhere", paired), value_mean(c, "compress", "steps", paired),
+                         value_mean(c, "adhere", "steps", paired),
+                         value_mean(c, "compress", "atom_steps_per_second", paired),
+                         value_mean(c, "adhere", "atom_steps_per_second", paired), speedup);
       std::cout << fmt::format("| {} | {} | {} | {} | {} | {} | {} / {} |", scene, variant,
                                replicates, show(compress_wall, "{:.1f}"),
                                show(adhere_wall, "{:.1f}"), show(speedup, "{:.2f}"),
-                               show(value_mean(c, "compress", "steps"), "{:.0f}"),
-                               show(value_mean(c, "adhere", "steps"), "{:.0f}"));
+                               show(value_mean(c, "compress", "steps", paired), "{:.0f}"),
+                               show(value_mean(c, "adhere", "steps", paired), "{:.0f}"));
       for (const auto& l : labels) {
         const auto e = errors.find(l);
         const Error err = e == errors.end() ? Error{} : e->second;
