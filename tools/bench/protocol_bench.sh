@@ -16,23 +16,35 @@
 # store, so a rerun after an interruption, or on the next day, computes only
 # what is missing, and the placements and the reference are computed once.
 #
+# Campaigns run side by side, JOBS at a time with one stage slot each, in the
+# order below (the variants of one scene together): whatever else loads the
+# machine loads the variants alike, so their wall-time ratios stay fair;
+# CPU seconds are recorded beside the wall seconds.
+#
 # Usage: tools/bench/protocol_bench.sh [--quick] [WORK_DIR]
 #   --quick   2 seeds of the bimodal N = 500 scene, the reference, thesis
 #             and fast protocols only (about 10 minutes on 2 cores): run it
 #             after touching a LAMMPS stage.
 #   WORK_DIR  default /var/tmp/ppipe-protocol-bench (kept across sessions)
-# Environment: SCENES (names below, default all), VARIANTS (default all),
-#              JOBS (parallel stages, default 2).
+# Environment: SCENES (names below, in the order to run; default all),
+#              VARIANTS (default all), JOBS (campaigns side by side,
+#              default 2), PPIPE_BIN_DIR (the folder holding ppipe,
+#              ppipe-lammps and protocol_table; default build/, with
+#              protocol_table in build/tests/bench). Point it at a frozen
+#              copy of the binaries for a run that spans sessions: a
+#              rebuilt driver is a new key, and its runs start again.
 # Writes WORK_DIR/protocols.csv and WORK_DIR/protocols.md, and prints the table.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
-ppipe="$here/build/ppipe"
-table="$here/build/tests/bench/protocol_table"
+bin_dir=${PPIPE_BIN_DIR:-$here/build}
+ppipe="$bin_dir/ppipe"
+table="$bin_dir/protocol_table"
+[ -x "$table" ] || table="$bin_dir/tests/bench/protocol_table"
 quick=0
 if [ "${1:-}" = "--quick" ]; then quick=1; shift; fi
 work=${1:-/var/tmp/ppipe-protocol-bench}
 jobs=${JOBS:-2}
-[ -x "$ppipe" ] && [ -x "$here/build/ppipe-lammps" ] && [ -x "$table" ] || {
+[ -x "$ppipe" ] && [ -x "$bin_dir/ppipe-lammps" ] && [ -x "$table" ] || {
   echo "build ppipe, ppipe-lammps and protocol_table first (tools/build.sh)" >&2
   exit 1
 }
@@ -89,6 +101,8 @@ fast-growth4|{protocol: fast, timestep_growth_limit: 4}|{protocol: fast}
 fast-adhesion2500|{protocol: fast}|{protocol: fast, check_interval: 2500}
 fast-T10|{protocol: fast, timestep_fraction: 10}|{protocol: fast}
 fast-unstaged|{protocol: fast, precompression_pressure_factor: 1}|{protocol: fast}
+fast-unstaged-T10|{protocol: fast, precompression_pressure_factor: 1, timestep_fraction: 10}|{protocol: fast}
+fast-P3|{protocol: fast, precompression_pressure_factor: 3}|{protocol: fast}
 EOF
 }
 
@@ -99,12 +113,15 @@ scenes=${SCENES:-$all_scenes}
 prefix=""
 [ "$quick" = 1 ] && prefix="quick-"
 
+mkdir -p "$work/logs"
+running=0
 for scene in $scenes; do
   while IFS='|' read -r variant compression adhesion; do
     if [ -n "${VARIANTS:-}" ] && ! [[ " $VARIANTS reference thesis " == *" $variant "* ]]; then
       continue
     fi
-    recipe="$work/recipes/$prefix$scene-$variant.yaml"
+    name="$prefix$scene-$variant"
+    recipe="$work/recipes/$name.yaml"
     {
       echo "campaign: \"$prefix$scene:$variant\""
       echo "seed: 777"
@@ -114,10 +131,13 @@ for scene in $scenes; do
       echo "sweep: {replicates: $(scene_replicates "$scene")}"
       echo "outputs: [compress, adhere, coordination]"
     } >"$recipe"
-    echo "== $prefix$scene:$variant" >&2
+    if [ "$running" -ge "$jobs" ]; then wait -n || true; running=$((running - 1)); fi
+    echo "== $prefix$scene:$variant, log in $work/logs/$name.log" >&2
     # -k: a physically invalid replicate is recorded and the rest go on.
-    "$ppipe" run "$recipe" --store "$store" -j "$jobs" -k >&2 || true
+    "$ppipe" run "$recipe" --store "$store" -j 1 -k >"$work/logs/$name.log" 2>&1 &
+    running=$((running + 1))
   done < <(variant_lines)
 done
+wait || true
 
 "$table" "$store/results.sqlite" "$work/protocols.csv" | tee "$work/protocols.md"
