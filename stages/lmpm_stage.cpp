@@ -37,7 +37,9 @@ physics::UnmixedVolume unmixed_volume_from_name(const std::string& name) {
 
 LmpmStage::LmpmStage() {
   spec_.name = "lmpm";
-  spec_.version = 2;  // 2: no class diameter for a component absent from the sample
+  // 2: no class diameter for a component absent from the sample; 3: the bin
+  // rule and the bins' own class diameter (equal-volume bins, D[4,3]).
+  spec_.version = 3;
   spec_.section = "lmpm";
   spec_.summary = "LMPM packing fraction of the sample: component means and size bins";
   spec_.inputs = {"sample"};
@@ -46,11 +48,19 @@ LmpmStage::LmpmStage() {
       {"n0", ParamType::Float, physics::kLmpmThesisInitialPorosity, 0.0, false, 1.0, false, {}, "",
        "initial porosity of every class (Sec. 4.2: 0.361, the fit to the simulations)"},
       {"bins", ParamType::Int, 200, 1.0, true, std::nullopt, true, {}, "bins",
-       "equal-count size bins of the sample for phi_lmpm_bins (Sec. 5.3); at most one per "
-       "particle"},
+       "size bins of the sample for phi_lmpm_bins (Sec. 5.3), at most; at most one per "
+       "particle (docs/packing-models.md, \"Bins of the sample\")"},
+      {"bin_rule", ParamType::String, "equal_volume", std::nullopt, true, std::nullopt, true,
+       {"equal_volume", "log_diameter", "equal_count"}, "",
+       "where the bin edges lie: equal solid volume per bin (converges with the bin count), "
+       "equal widths in ln d, or equal particle counts (the master curve's bins; does not "
+       "converge on the thesis blends)"},
+      {"bin_diameter", ParamType::String, "volume_weighted_mean", std::nullopt, true,
+       std::nullopt, true, {"arithmetic_mean", "volume_weighted_mean"}, "",
+       "diameter of a size bin: D[4,3] of its particles (converges fastest) or D[1,0]"},
       {"class_diameter", ParamType::String, "arithmetic_mean", std::nullopt, true, std::nullopt,
        true, {"arithmetic_mean", "volume_weighted_mean"}, "",
-       "diameter of a class: mean D[1,0] of its particles (the thesis) or D[4,3]"},
+       "diameter of a component class: mean D[1,0] of its particles (the thesis) or D[4,3]"},
       {"unmixed_volume", ParamType::String, "own_class", std::nullopt, true, std::nullopt, true,
        {"own_class", "controlling_mixture"}, "",
        "specific volume of classes outside the controlling mixture: their own (Yu & Standish) "
@@ -63,6 +73,8 @@ StageResult LmpmStage::run(const StageContext& context) const {
   const double n0 = section.at("n0").get<double>();
   const physics::BinDiameter class_diameter =
       bin_diameter_from_name(section.at("class_diameter").get<std::string>());
+  const physics::BinDiameter bin_diameter =
+      bin_diameter_from_name(section.at("bin_diameter").get<std::string>());
   physics::LmpmOptions options;
   options.unmixed_volume =
       unmixed_volume_from_name(section.at("unmixed_volume").get<std::string>());
@@ -72,7 +84,7 @@ StageResult LmpmStage::run(const StageContext& context) const {
   const std::vector<std::int32_t> components = sample.read_ints("components");
   const std::vector<std::string> names = sample.read_strings("component_names");
   if (diameters_um.empty()) throw StageFailure("the sample holds no particles");
-  const std::size_t bins =
+  const std::size_t max_bins =
       std::min<std::size_t>(section.at("bins").get<std::size_t>(), diameters_um.size());
 
   physics::SizeClasses by_component, by_bin;
@@ -83,7 +95,9 @@ StageResult LmpmStage::run(const StageContext& context) const {
                                                          class_diameter);
     component_result = physics::lmpm_packing_fraction(by_component.diameters,
                                                       by_component.volume_fractions, n0, options);
-    by_bin = physics::size_classes_from_equal_count_bins(diameters_um, bins, class_diameter);
+    by_bin = physics::size_classes_from_bins(
+        diameters_um, max_bins, physics::bin_rule_from_name(section.at("bin_rule").get<std::string>()),
+        bin_diameter);
     phi_bins = physics::CommonPorosityLmpm(by_bin.diameters, by_bin.volume_fractions, options)
                    .packing_fraction(n0);
   } catch (const std::invalid_argument& e) {
@@ -94,6 +108,7 @@ StageResult LmpmStage::run(const StageContext& context) const {
   out.write("components/diameters_um", by_component.diameters, {by_component.diameters.size()});
   out.write("components/volume_fractions", by_component.volume_fractions,
             {by_component.volume_fractions.size()});
+  const std::size_t bins = by_bin.diameters.size();  // fewer than max_bins when some are empty
   out.write("bins/diameters_um", by_bin.diameters, {bins});
   out.write("bins/volume_fractions", by_bin.volume_fractions, {bins});
   out.write("bins/particle_counts", as_int32(by_bin.particle_counts), {bins});

@@ -119,7 +119,9 @@ bool add_scale_factor(StageResult& result, const std::string& name,
 
 VariabilityStage::VariabilityStage() {
   spec_.name = "variability";
-  spec_.version = 2;  // 2: rounding-level spreads count as none; excluded adds lone-replicate N
+  // 2: rounding-level spreads count as none; excluded adds lone-replicate N.
+  // 3: the binned LMPM's bins follow lmpm.bin_rule and lmpm.bin_diameter.
+  spec_.version = 3;
   spec_.section = "variability";
   spec_.summary = "sigma_phi against N: simulations, LMPM and master-curve resamplings, d_n, d*";
   spec_.inputs = {"packing", "master_curve"};
@@ -226,6 +228,12 @@ StageResult VariabilityStage::run(const StageContext& context) const {
   settings.initial_porosity = lmpm.at("n0").get<double>();
   settings.bins = lmpm.at("bins").get<std::size_t>();
   settings.class_diameter = bin_diameter_from_name(lmpm.at("class_diameter").get<std::string>());
+  settings.bin_diameter = bin_diameter_from_name(lmpm.at("bin_diameter").get<std::string>());
+  try {
+    settings.bin_rule = physics::bin_rule_from_name(lmpm.at("bin_rule").get<std::string>());
+  } catch (const std::invalid_argument& e) {
+    throw StageFailure(e.what());
+  }
   settings.options.unmixed_volume =
       unmixed_volume_from_name(lmpm.at("unmixed_volume").get<std::string>());
   settings.master_curve = &curve;

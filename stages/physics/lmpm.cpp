@@ -264,39 +264,4 @@ std::vector<double> volume_fractions_from_mass_fractions(const std::vector<doubl
   return volumes;
 }
 
-SizeClasses size_classes_from_equal_count_bins(const std::vector<double>& particle_diameters,
-                                               std::size_t bin_count, BinDiameter bin_diameter) {
-  const std::size_t n = particle_diameters.size();
-  require(bin_count >= 1 && bin_count <= n, "LMPM: cannot cut " + std::to_string(n) +
-                                                " particles into " + std::to_string(bin_count) +
-                                                " bins");
-  for (double d : particle_diameters)
-    require(std::isfinite(d) && d > 0.0, "LMPM: particle diameters must be > 0");
-  std::vector<double> sorted = particle_diameters;
-  std::sort(sorted.begin(), sorted.end());
-
-  // A sphere's volume is (pi/6) d^3; the pi/6 cancels in every ratio below.
-  double total_volume = 0.0;
-  for (double d : sorted) total_volume += d * d * d;
-
-  SizeClasses classes;
-  for (std::size_t b = 0; b < bin_count; ++b) {
-    const std::size_t begin = b * n / bin_count;
-    const std::size_t end = (b + 1) * n / bin_count;
-    double sum_d = 0.0, sum_d3 = 0.0, sum_d4 = 0.0;
-    for (std::size_t p = begin; p < end; ++p) {
-      const double d = sorted[p];
-      sum_d += d;
-      sum_d3 += d * d * d;
-      sum_d4 += d * d * d * d;
-    }
-    const double count = static_cast<double>(end - begin);
-    classes.diameters.push_back(bin_diameter == BinDiameter::ArithmeticMean ? sum_d / count
-                                                                            : sum_d4 / sum_d3);
-    classes.volume_fractions.push_back(sum_d3 / total_volume);
-    classes.particle_counts.push_back(end - begin);
-  }
-  return classes;
-}
-
 }  // namespace ppipe::physics

@@ -10,6 +10,8 @@
 #include <optional>
 #include <vector>
 
+#include "stages/physics/size_bins.h"
+
 namespace ppipe::physics {
 
 // Yu & Standish (1991). The throat between three touching spheres of
@@ -95,31 +97,7 @@ double lmpm_mixing_function_d(double r, double initial_packing_density);
 std::vector<double> volume_fractions_from_mass_fractions(const std::vector<double>& mass_fractions,
                                                          const std::vector<double>& densities);
 
-// How the diameter of a size bin is taken from the diameters of its members.
-enum class BinDiameter {
-  // The arithmetic (number) mean, D[1,0]. The default: the thesis represents
-  // each component by its mean diameter (Sec. 4.2).
-  ArithmeticMean,
-  // The volume-weighted (De Brouckere) mean D[4,3] = sum d^4 / sum d^3, the
-  // mean seen by the solid volume the bin contributes.
-  VolumeWeightedMean,
-};
-
-struct SizeClasses {
-  std::vector<double> diameters;         // one per class: per bin increasing, or per component
-                                         // in recipe order
-  std::vector<double> volume_fractions;  // bin solid volume / total, sum 1
-  std::vector<std::size_t> particle_counts;
-};
-
-// LMPM classes from a particle sample: the diameters are sorted and cut into
-// bin_count bins of equal count (bin b holds sorted particles
-// floor(b N / k) .. floor((b + 1) N / k) - 1, so counts differ by at most
-// one), as the thesis bins particles for its master curve (Sec. 2.5.1).
-// Requires 1 <= bin_count <= number of particles and diameters > 0; throws
-// std::invalid_argument otherwise.
-SizeClasses size_classes_from_equal_count_bins(
-    const std::vector<double>& particle_diameters, std::size_t bin_count,
-    BinDiameter bin_diameter = BinDiameter::ArithmeticMean);
+// Size classes of a particle sample (the bins and their rules) are in
+// stages/physics/size_bins.h.
 
 }  // namespace ppipe::physics

@@ -24,9 +24,9 @@ ResampledPackingFractions resample_packing_fractions(const SamplingRequest& requ
     result.lmpm_components.push_back(
         CommonPorosityLmpm(components.diameters, components.volume_fractions, settings.options)
             .packing_fraction(settings.initial_porosity));
-    const SizeClasses bins = size_classes_from_equal_count_bins(
+    const SizeClasses bins = size_classes_from_bins(
         sample.diameters_um, std::min(settings.bins, sample.diameters_um.size()),
-        settings.class_diameter);
+        settings.bin_rule, settings.bin_diameter);
     result.lmpm_bins.push_back(
         CommonPorosityLmpm(bins.diameters, bins.volume_fractions, settings.options)
             .packing_fraction(settings.initial_porosity));

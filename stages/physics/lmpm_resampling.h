@@ -19,8 +19,10 @@ namespace ppipe::physics {
 struct ResamplingSettings {
   std::size_t resamplings = 1000;                        // R
   double initial_porosity = kLmpmThesisInitialPorosity;  // n0 of every class
-  std::size_t bins = 200;  // equal-count bins for the binned LMPM (capped at N)
-  BinDiameter class_diameter = BinDiameter::ArithmeticMean;
+  std::size_t bins = 200;  // at most this many size bins for the binned LMPM (capped at N)
+  BinRule bin_rule = BinRule::EqualVolume;
+  BinDiameter bin_diameter = BinDiameter::VolumeWeightedMean;
+  BinDiameter class_diameter = BinDiameter::ArithmeticMean;  // of the component classes
   LmpmOptions options;
   // When set, the master curve's prediction is resampled too.
   const MasterCurveLookup* master_curve = nullptr;
@@ -29,7 +31,7 @@ struct ResamplingSettings {
 // R packing fractions of each predictor, one per fresh sample.
 struct ResampledPackingFractions {
   std::vector<double> lmpm_components;  // classes: the sample's component means
-  std::vector<double> lmpm_bins;        // classes: k equal-count bins of the sample
+  std::vector<double> lmpm_bins;        // classes: the size bins of the sample
   std::vector<double> master_curve;     // empty without a master curve
 };
 

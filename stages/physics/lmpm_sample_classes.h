@@ -5,8 +5,8 @@
 // "Component diameters are set to the average component diameters"), and
 // so its LMPM prediction varies from sample to sample with the component
 // means and solid volume fractions. The refinement of Sec. 5.3, k size
-// bins of the sample itself, is size_classes_from_equal_count_bins() in
-// physics/lmpm.h.
+// bins of the sample itself, is size_classes_from_bins() in
+// physics/size_bins.h.
 #pragma once
 
 #include <cstddef>

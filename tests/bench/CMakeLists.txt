@@ -20,3 +20,8 @@ target_link_libraries(protocol_table PRIVATE ppipe_pipeline ppipe_physics)
 add_executable(adhesion_bench adhesion_bench.cpp)
 target_link_libraries(adhesion_bench PRIVATE ppipe_stages)
 target_compile_definitions(adhesion_bench PRIVATE PPIPE_BINARY="$<TARGET_FILE:ppipe>")
+
+# The LMPM of a sample's size bins against the bin rule and count
+# (docs/packing-models.md, "Bins of the sample").
+add_executable(lmpm_binning_bench lmpm_binning_bench.cpp)
+target_link_libraries(lmpm_binning_bench PRIVATE ppipe_pipeline ppipe_stages)

@@ -103,6 +103,11 @@ CASES = [
     ("stage_sample_components", [11.0, 19.0 / 6.0],
      [2728 / 2834.625, 106.625 / 2834.625], 0.361),
     ("stage_sample_two_bins", [2.75, 26.0 / 3.0], [42.625 / 2834.625, 2792 / 2834.625], 0.361),
+    # The same sample in two equal-volume bins with D[4,3] diameters (the
+    # stage's default): {2.5, 3, 4, 10} and {12}; D[4,3] of the first is
+    # 10376.0625 / 1106.625.
+    ("stage_sample_two_volume_bins", [10376.0625 / 1106.625, 12.0],
+     [1106.625 / 2834.625, 1728 / 2834.625], 0.361),
 ]
 
 

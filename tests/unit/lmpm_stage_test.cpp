@@ -1,5 +1,5 @@
-// Stage `lmpm` on a sample.h5 written by hand: its classes (component means
-// and equal-count bins) worked out by hand, and its packing fractions
+// Stage `lmpm` on a sample.h5 written by hand: its classes (component means,
+// equal-volume and equal-count bins) worked out by hand, and its packing fractions
 // equal to the LMPM library's for those classes.
 #include "stages/lmpm_stage.h"
 
@@ -35,6 +35,8 @@ TEST(LmpmStage, ComponentMeansAndTwoBinsByHand) {
   StageRun run(stage);
   prepare(run);
   run.param("bins") = 2;
+  run.param("bin_rule") = "equal_count";
+  run.param("bin_diameter") = "arithmetic_mean";
   const StageResult result = run.run();
   EXPECT_NEAR(scalar(result, "phi_lmpm_components"),
               library_phi({11.0, 19.0 / 6.0}, {2728 / kTotal, 106.625 / kTotal}, 0.361), 1e-14);
@@ -64,10 +66,30 @@ TEST(LmpmStage, ComponentMeansAndTwoBinsByHand) {
   EXPECT_EQ(classes.options.unmixed_volume, physics::UnmixedVolume::OwnClass);
 }
 
+// The default bins: equal solid volume (two shares of 1417.3 of d^3), D[4,3].
+// Sorted 2.5, 3, 4, 10 (d^3 sum 1106.625) | 12 (1728): adding 12 um to the
+// first bin would overshoot its share by more than the bin falls short.
+// D[4,3] of the first bin 10376.0625 / 1106.625 = 9.376; 9.376 / 12 = 0.78
+// is above the interaction cut-off 0.741, so the two mix ideally and phi is
+// 1 - n0 (tests/data/lmpm_reference.py, case stage_sample_two_volume_bins).
+TEST(LmpmStage, DefaultBinsHoldEqualVolumesByHand) {
+  const LmpmStage stage;
+  StageRun run(stage);
+  prepare(run);
+  run.param("bins") = 2;
+  const StageResult result = run.run();
+  EXPECT_NEAR(scalar(result, "phi_lmpm_bins"), 0.639, 1e-12);
+  const LmpmClassesArtifact classes = read_lmpm_classes(run.output(kLmpmFileName));
+  EXPECT_EQ(classes.bins.particle_counts, (std::vector<std::size_t>{4, 1}));
+  EXPECT_NEAR(classes.bins.diameters[0], 10376.0625 / 1106.625, 1e-13);
+  EXPECT_NEAR(classes.bins.volume_fractions[1], 1728 / kTotal, 1e-15);
+}
+
 TEST(LmpmStage, NoMoreBinsThanParticles) {
   const LmpmStage stage;
   StageRun run(stage);
   prepare(run);  // default 200 bins for 5 particles: one bin each
+  run.param("bin_rule") = "equal_count";
   const StageResult result = run.run();
   EXPECT_EQ(scalar(result, "bins"), 5);
   const std::vector<double> d = {2.5, 3, 4, 10, 12};
