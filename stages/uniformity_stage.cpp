@@ -27,8 +27,27 @@ constexpr double kDefaultThicknessPerSmallestDiameter = 0.1;
 const char* const kCurveColumns[] = {"mean_concentration", "p10_concentration",
                                      "p90_concentration",  "std_concentration",
                                      "cov",                "stange_cov",
-                                     "hilden_cov"};
-constexpr int kCurveColumnCount = 7;
+                                     "hilden_cov",         "mean_fraction",
+                                     "std_fraction",       "fraction_cov"};
+constexpr int kCurveColumnCount = 10;
+enum CurveColumn { kCov = 4, kStange = 5, kHilden = 6, kFractionCov = 9 };
+
+// The volume fraction of component k in each point's sphere of radius R_j:
+// V_k / (sum over components of V in that sphere), the quantity Stange's
+// Eq. 2.25 describes (at fixed phi). A point whose sphere holds no solid has
+// no fraction and is left out.
+std::vector<double> sphere_fractions(const geometry::ShellSamples& samples, std::size_t points,
+                                     std::size_t shell, std::size_t component,
+                                     std::size_t component_count) {
+  std::vector<double> fractions;
+  fractions.reserve(points);
+  for (std::size_t m = 0; m < points; ++m) {
+    double solid = 0.0;
+    for (std::size_t c = 0; c < component_count; ++c) solid += samples.at(m, shell, c);
+    if (solid > 0.0) fractions.push_back(samples.at(m, shell, component) / solid);
+  }
+  return fractions;
+}
 
 struct ShellPlan {
   double thickness = 0.0;
@@ -75,7 +94,7 @@ ShellPlan plan_shells(const json& section, const geometry::PeriodicCell& cell,
 
 UniformityStage::UniformityStage() {
   spec_.name = "uniformity";
-  spec_.version = 1;
+  spec_.version = 2;  // 2: the volume fraction's COV beside the concentration's
   spec_.section = "uniformity";
   spec_.summary = "content uniformity by concentric shells, with Stange and Hilden estimates";
   spec_.inputs = {packing_input()};
@@ -108,8 +127,16 @@ UniformityStage::UniformityStage() {
         {"p90_concentration", ColumnType::Real, "", "90th percentile over points"},
         {"std_concentration", ColumnType::Real, "", "Eq. 3.8 (divisor M - 1)"},
         {"cov", ColumnType::Real, "", "Eq. 3.9, std / mean (0 if the mean is 0)"},
-        {"stange_cov", ColumnType::Real, "", "Eqs. 2.25-2.27 (corrected) for V_s"},
-        {"hilden_cov", ColumnType::Real, "", "Eqs. 2.29-2.30 for V_s"}},
+        {"stange_cov", ColumnType::Real, "",
+         "Eqs. 2.25-2.27 (corrected) for V_s: the COV of the volume fraction at fixed phi; "
+         "compare with fraction_cov"},
+        {"hilden_cov", ColumnType::Real, "",
+         "Eqs. 2.29-2.30 for V_s: the COV of the concentration; compare with cov"},
+        {"mean_fraction", ColumnType::Real, "",
+         "mean over points of V_k / (solid volume of all components in the same sphere)"},
+        {"std_fraction", ColumnType::Real, "", "its standard deviation (divisor M - 1)"},
+        {"fraction_cov", ColumnType::Real, "",
+         "std / mean of the volume fraction (0 if the mean is 0)"}},
        "concentric-shell content uniformity per component and radius"},
   };
 }
@@ -183,6 +210,11 @@ StageResult UniformityStage::run(const StageContext& context) const {
       const double hilden = present && estimates ? physics::hilden_concentration_cov(
                                                        moments, component, sample_volume, phi)
                                                  : 0.0;
+      const std::vector<double> fractions =
+          sphere_fractions(samples, point_count, j, k, k_count);
+      const double mean_fraction = fractions.empty() ? 0.0 : physics::sample_mean(fractions);
+      const double std_fraction =
+          fractions.size() < 2 ? 0.0 : physics::sample_standard_deviation(fractions);
       const double values[kCurveColumnCount] = {
           mean,
           physics::percentile_of_sorted(concentration, 10.0),
@@ -190,7 +222,10 @@ StageResult UniformityStage::run(const StageContext& context) const {
           std_dev,
           mean > 0.0 ? std_dev / mean : 0.0,
           stange,
-          hilden};
+          hilden,
+          mean_fraction,
+          std_fraction,
+          mean_fraction > 0.0 ? std_fraction / mean_fraction : 0.0};
       for (int c = 0; c < kCurveColumnCount; ++c) {
         curve[c].push_back(values[c]);
         last[c] = values[c];
@@ -199,15 +234,20 @@ StageResult UniformityStage::run(const StageContext& context) const {
       result.add_row("uniformity_curve",
                      {component, state.component_names[k], j + 1, radius, sample_volume, bulk[k],
                       values[0], values[1], values[2], values[3], values[4], values[5],
-                      values[6]});
+                      values[6], values[7], values[8], values[9]});
     }
     if (!present) continue;
     result.add_component(component, "bulk_concentration", bulk[k]);
-    result.add_component(component, "cov_at_max_radius", last[4]);
-    result.add_component(component, "stange_cov_at_max_radius", last[5]);
-    result.add_component(component, "hilden_cov_at_max_radius", last[6]);
+    result.add_component(component, "cov_at_max_radius", last[kCov]);
+    result.add_component(component, "fraction_cov_at_max_radius", last[kFractionCov]);
+    result.add_component(component, "stange_cov_at_max_radius", last[kStange]);
+    result.add_component(component, "hilden_cov_at_max_radius", last[kHilden]);
+    // The thesis's ratio (Fig. 4.17): Stange over the concentration's COV.
     result.add_component(component, "stange_to_measured_cov_at_max_radius",
-                         last[4] > 0.0 ? last[5] / last[4] : 0.0);
+                         last[kCov] > 0.0 ? last[kStange] / last[kCov] : 0.0);
+    // Stange over the quantity it describes, the volume fraction's COV.
+    result.add_component(component, "stange_to_fraction_cov_at_max_radius",
+                         last[kFractionCov] > 0.0 ? last[kStange] / last[kFractionCov] : 0.0);
   }
 
   store::Hdf5Writer out(context.output_dir / "uniformity.h5", context.identity);

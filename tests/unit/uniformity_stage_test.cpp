@@ -86,6 +86,68 @@ TEST(UniformityStage, StangeAndHildenColumnsByHand) {
   EXPECT_NEAR(rows[60 + j].at("mean_concentration").get<double>(), mean[k * 60 + j], 1e-15);
 }
 
+// Twin components: every "A" sphere has a "B" twin of the same diameter at
+// the same place, so in any sphere V_A = V_B and A's volume fraction is 1/2
+// exactly at every point and radius (a point whose sphere holds no solid
+// has no fraction): its COV is 0, while the concentration V_A / V_s varies
+// from point to point. A fraction taken against the sphere's volume instead
+// of the solid in it, or against another component's solid, fails.
+TEST(UniformityStage, VolumeFractionOfTwinComponentsIsExactlyOneHalf) {
+  physics::RandomStream stream(7);
+  std::vector<std::array<double, 3>> positions;
+  std::vector<double> diameters;
+  std::vector<std::int32_t> components;
+  for (int i = 0; i < 30; ++i) {
+    const std::array<double, 3> p = {8 * stream.uniform01(), 8 * stream.uniform01(),
+                                     8 * stream.uniform01()};
+    const double d = 0.8 + 0.4 * stream.uniform01();
+    for (int twin = 0; twin < 2; ++twin) {
+      positions.push_back(p);
+      diameters.push_back(d);
+      components.push_back(twin);
+    }
+  }
+  const UniformityStage stage;
+  StageRun run(stage);
+  run.set_packing(testing::particle_state({8, 0, 0, 0, 8, 0, 0, 0, 8}, {0, 0, 0}, positions,
+                                          diameters, components, {"A", "B"}));
+  run.param("points") = 200;
+  run.param("shell_count") = 8;
+  const StageResult result = run.run();
+  const auto rows = testing::table(stage, result, "uniformity_curve");
+  ASSERT_EQ(rows.size(), 2u * 8u);
+  for (const auto& row : rows) {
+    const int shell = row.at("shell").get<int>();
+    EXPECT_NEAR(row.at("mean_fraction").get<double>(), 0.5, 1e-12) << shell;
+    EXPECT_NEAR(row.at("fraction_cov").get<double>(), 0.0, 1e-12) << shell;
+    EXPECT_GT(row.at("cov").get<double>(), 0.05) << shell;
+  }
+  EXPECT_NEAR(testing::component_scalar(result, 0, "fraction_cov_at_max_radius"), 0.0, 1e-12);
+}
+
+// One component: its fraction is 1 wherever there is solid, so its COV and
+// Stange's (no other component, (1 - tau) = 0) are both 0.
+TEST(UniformityStage, OneComponentHasNoFractionSpread) {
+  physics::RandomStream stream(5);
+  std::vector<std::array<double, 3>> positions;
+  for (int i = 0; i < 40; ++i) {
+    positions.push_back({8 * stream.uniform01(), 8 * stream.uniform01(), 8 * stream.uniform01()});
+  }
+  const UniformityStage stage;
+  StageRun run(stage);
+  run.set_packing(testing::particle_state({8, 0, 0, 0, 8, 0, 0, 0, 8}, {0, 0, 0}, positions,
+                                          std::vector<double>(40, 1.0),
+                                          std::vector<std::int32_t>(40, 0), {"only"}));
+  run.param("points") = 50;
+  run.param("shell_count") = 4;
+  const StageResult result = run.run();
+  for (const auto& row : testing::table(stage, result, "uniformity_curve")) {
+    EXPECT_NEAR(row.at("mean_fraction").get<double>(), 1.0, 1e-12);
+    EXPECT_NEAR(row.at("fraction_cov").get<double>(), 0.0, 1e-12);
+    EXPECT_NEAR(row.at("stange_cov").get<double>(), 0.0, 1e-12);
+  }
+}
+
 TEST(UniformityStage, ShellCountAloneSetsTheThickness) {
   const UniformityStage stage;
   StageRun run(stage);
