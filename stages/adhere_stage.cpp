@@ -29,6 +29,7 @@ void check_section(const json& section) {
                      "adhesion.enabled is false, yet the recipe asks for output adhere");
   }
   lammps::require_multiple_of(section, kSection, "checkpoint_interval", "check_interval");
+  lammps::require_multiple_of(section, kSection, "change_window", "check_interval");
 }
 
 lammps::DriverControl adhesion_control(const json& section, const ParticleState& packed,
@@ -51,6 +52,7 @@ lammps::DriverControl adhesion_control(const json& section, const ParticleState&
        section.at("rattler_change_tolerance").get<double>()},
       {lammps::Criterion::CoordinationChange,
        section.at("coordination_change_tolerance").get<double>()}};
+  c.change_window = section.at("change_window").get<std::int64_t>();
   return c;
 }
 
@@ -111,9 +113,14 @@ AdhereStage::AdhereStage() {
       {"zero_contact_tolerance", ParamType::Float, 0.01, 0.0, false, std::nullopt, true, {}, "",
        "exit criterion: fraction of particles without a contact below this"},
       {"rattler_change_tolerance", ParamType::Float, 0.01, 0.0, false, std::nullopt, true, {},
-       "", "exit criterion: relative change of the fraction with < 4 contacts between checks"},
+       "", "exit criterion: relative change of the fraction with < 4 contacts over "
+       "change_window steps"},
       {"coordination_change_tolerance", ParamType::Float, 0.01, 0.0, false, std::nullopt, true,
-       {}, "", "exit criterion: relative change of Z = 2M/N between checks"},
+       {}, "", "exit criterion: relative change of Z = 2M/N over change_window steps"},
+      {"change_window", ParamType::Int, 25000, 0.0, true, std::nullopt, true, {}, "steps",
+       "the change criteria compare a check with the one this many steps before (a multiple "
+       "of check_interval; the thesis: its check interval, 25 000), so that checking more "
+       "often does not weaken them"},
       {"exit_when", ParamType::String, "all", std::nullopt, true, std::nullopt, true,
        {"all", "any"}, "", "end when all three criteria hold, or when any one does"},
   };

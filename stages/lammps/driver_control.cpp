@@ -73,6 +73,7 @@ json to_json(const DriverControl& c) {
            {{"max_relative_overlap", c.max_relative_overlap},
             {"unstable_relative_overlap", c.unstable_relative_overlap}}},
           {"check_interval", c.check_interval},
+          {"change_window", c.change_window},
           {"checkpoint_interval", c.checkpoint_interval},
           {"max_steps", c.max_steps},
           {"min_contacts", c.min_contacts},
@@ -111,6 +112,7 @@ DriverControl driver_control_from_json(const json& j) {
     c.max_relative_overlap = j.at("guards").at("max_relative_overlap").get<double>();
     c.unstable_relative_overlap = j.at("guards").at("unstable_relative_overlap").get<double>();
     c.check_interval = j.at("check_interval").get<std::int64_t>();
+    c.change_window = j.at("change_window").get<std::int64_t>();
     c.checkpoint_interval = j.at("checkpoint_interval").get<std::int64_t>();
     c.max_steps = j.at("max_steps").get<std::int64_t>();
     c.min_contacts = j.at("min_contacts").get<int>();
@@ -132,6 +134,8 @@ DriverControl driver_control_from_json(const json& j) {
             "timestep.update_interval must be a multiple of check_interval");
     require(c.checkpoint_interval <= 0 || multiple_of(c.checkpoint_interval, c.check_interval),
             "checkpoint_interval must be a multiple of check_interval");
+    require(c.change_window >= 0 && multiple_of(c.change_window, c.check_interval),
+            "change_window must be 0 or a multiple of check_interval");
     require(c.timestep.fraction > 0.0 && c.timestep.initial_fraction > 0.0,
             "timestep fractions must be > 0");
     require(c.timestep.max_growth_per_update >= 1.0,

@@ -84,6 +84,11 @@ struct DriverControl {
   double max_relative_overlap = 1e-2;      // the result's contacts
   double unstable_relative_overlap = 0.1;  // any check: the dynamics blew up
   std::int64_t check_interval = 25000;
+  // The change criteria (rattler fraction, Z) compare a check with the one
+  // this many steps before it (0: the previous check), so that checking more
+  // often does not weaken them: a change of 1 % over 25 000 steps is a
+  // change over 25 000 steps whether there were checks in between or not.
+  std::int64_t change_window = 0;
   std::int64_t checkpoint_interval = 100000;
   std::int64_t max_steps = 8000000;
   int min_contacts = 4;

@@ -427,7 +427,7 @@ int DriverRun::run() {
                                       control_.unstable_relative_overlap)) {
       return finish(DriverStatus::PhysicallyInvalid, *problem, &row, &analysis);
     }
-    const CriterionValues values = criterion_values(row, analysis, state_);
+    const CriterionValues values = criterion_values(row, analysis, state_, control_.change_window);
     const ExitDecision decision = evaluate_exit(control_.exit, values, state_.satisfied);
     state_.satisfied = decision.satisfied;
     remember_for_next_check(analysis);

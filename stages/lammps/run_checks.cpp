@@ -38,20 +38,32 @@ TimeSeriesRow time_series_row(const DriverState& state, const PackingAnalysis& a
 }
 
 CriterionValues criterion_values(const TimeSeriesRow& row, const PackingAnalysis& a,
-                                 const DriverState& state) {
+                                 const DriverState& state, std::int64_t change_window) {
   const double inf = std::numeric_limits<double>::infinity();
   CriterionValues v;
   v.cundall = a.cundall;
   v.pressure_ratio = row.pressure_ratio;
   v.zero_contact_fraction = a.zero_contact_fraction;
-  v.rattler_fraction_change =
-      state.has_previous
-          ? physics::relative_change(state.previous_rattler_fraction, a.rattler_fraction)
-          : inf;
-  v.coordination_change =
-      state.has_previous
-          ? physics::relative_change(state.previous_mean_coordination, a.mean_coordination)
-          : inf;
+  v.rattler_fraction_change = inf;
+  v.coordination_change = inf;
+  if (change_window <= 0) {
+    if (state.has_previous) {
+      v.rattler_fraction_change =
+          physics::relative_change(state.previous_rattler_fraction, a.rattler_fraction);
+      v.coordination_change =
+          physics::relative_change(state.previous_mean_coordination, a.mean_coordination);
+    }
+    return v;
+  }
+  const std::int64_t then = row.step - change_window;
+  const auto earlier = std::find_if(state.rows.rbegin(), state.rows.rend(),
+                                    [then](const TimeSeriesRow& r) { return r.step == then; });
+  if (then >= 0 && earlier != state.rows.rend()) {
+    v.rattler_fraction_change =
+        physics::relative_change(earlier->rattler_fraction, a.rattler_fraction);
+    v.coordination_change =
+        physics::relative_change(earlier->mean_coordination, a.mean_coordination);
+  }
   return v;
 }
 

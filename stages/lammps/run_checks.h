@@ -21,9 +21,11 @@ TimeSeriesRow time_series_row(const DriverState& state, const PackingAnalysis& a
                               double lammps_pressure, const std::array<double, 9>& box_h);
 
 // C, PR and the zero-contact fraction of the row, and the relative changes
-// since the previous check (+inf at the first).
+// of the rattler fraction and Z: since the previous check (change_window
+// 0), or since the row change_window steps before this one in the time
+// series (step 0 included); +inf when there is none yet.
 CriterionValues criterion_values(const TimeSeriesRow& row, const PackingAnalysis& analysis,
-                                 const DriverState& state);
+                                 const DriverState& state, std::int64_t change_window = 0);
 
 // The kinetic energy of a packing of this total mass whose every particle
 // moved at the impact speed at which a Hertz collision of two of the

@@ -10,10 +10,17 @@
 // a variant in a quantity is the mean of its paired differences from the
 // reference over the replicates both finished, with the 95 % t interval
 // (Student 1908); its error bound is the larger end of that interval in
-// absolute value, the worst error the replicates do not rule out. Two
+// absolute value, the worst error the replicates do not rule out. Three
 // verdicts per variant, over every quantity:
 //   within_thesis_bound  its bound is no larger than the thesis protocol's;
-//   no_detected_bias     every interval contains 0.
+//   no_detected_bias     every interval contains 0;
+//   same_as_thesis       every interval of its paired differences from the
+//                        thesis protocol contains 0: the replicates show no
+//                        difference between the two protocols' ensemble
+//                        means, so none between their errors either.
+// The speed-up is given in wall time and in CPU time (single-rank stages:
+// the CPU time is the work, and does not grow when other processes share
+// the cores).
 // The first is strict beyond reach for any protocol whose trajectory leaves
 // the thesis's: the reference runs the thesis's own trajectory on past its
 // exit, so the thesis's differences from it are near zero, while any other
@@ -226,14 +233,16 @@ int main(int argc, char** argv) {
   std::ofstream csv(argv[2]);
   csv << "scene,variant,replicates,compress_wall_s,adhere_wall_s,compress_cpu_s,adhere_cpu_s,"
          "compress_steps,adhere_steps,compress_atom_steps_per_s,adhere_atom_steps_per_s,"
-         "speedup_vs_thesis";
+         "speedup_vs_thesis,cpu_speedup_vs_thesis";
   for (const auto& l : labels) csv << "," << l << "_error," << l << "_low," << l << "_high";
-  csv << ",within_thesis_bound,no_detected_bias\n";
+  csv << ",within_thesis_bound,no_detected_bias,same_as_thesis\n";
 
-  std::cout << "| scene | variant | n | compress s | adhere s | speed-up | steps (c / a) |";
+  std::cout << "| scene | variant | n | compress s | adhere s | CPU s (c + a) | speed-up, wall | "
+               "speed-up, CPU | steps (c / a) |";
   for (const auto& l : labels) std::cout << " " << l << " |";
-  std::cout << " within thesis bound | no detected bias |\n|---|---|---|---|---|---|---|";
-  for (std::size_t k = 0; k <= labels.size() + 1; ++k) std::cout << "---|";
+  std::cout << " within thesis bound | no detected bias | same as thesis |\n"
+               "|---|---|---|---|---|---|---|---|---|";
+  for (std::size_t k = 0; k <= labels.size() + 2; ++k) std::cout << "---|";
   std::cout << "\n";
 
   for (const auto& [scene, variants] : variants_of) {
@@ -245,10 +254,13 @@ int main(int argc, char** argv) {
     }
     const Campaign* reference = ref == campaigns.end() ? nullptr : &ref->second;
     double thesis_wall = std::numeric_limits<double>::quiet_NaN();
+    double thesis_cpu = thesis_wall;
     if (thesis != campaigns.end()) {
       const auto paired = finished_replicates(thesis->second, reference);
       thesis_wall = value_mean(thesis->second, "compress", "wall_seconds", paired) +
                     value_mean(thesis->second, "adhere", "wall_seconds", paired);
+      thesis_cpu = cpu_mean(thesis->second, "compress", paired) +
+                   cpu_mean(thesis->second, "adhere", paired);
     }
     for (const auto& variant : variants) {
       const Campaign& c = campaigns.at(scene + ":" + variant);
@@ -260,6 +272,12 @@ int main(int argc, char** argv) {
       // Over each side's own paired replicates: the same seeds once both
       // campaigns are complete.
       const double speedup = thesis_wall / (compress_wall + adhere_wall);
+      const double cpu = cpu_mean(c, "compress", paired) + cpu_mean(c, "adhere", paired);
+      const double cpu_speedup = thesis_cpu / cpu;
+      const auto from_thesis = thesis == campaigns.end()
+                                   ? std::map<std::string, Error>{}
+                                   : errors_of(c, thesis->second);
+      bool same = !from_thesis.empty() && variant != "reference" && variant != "thesis";
       const std::size_t replicates = paired.size();
       bool within = !bar.empty() && variant != "reference";
       bool unbiased = !errors.empty() && variant != "reference";
@@ -272,16 +290,22 @@ int main(int argc, char** argv) {
         if (e == errors.end() || !(e->second.low <= 0.0 && e->second.high >= 0.0)) {
           unbiased = false;
         }
+        const auto t = from_thesis.find(l);
+        if (t == from_thesis.end() || !(t->second.low <= 0.0 && t->second.high >= 0.0)) {
+          same = false;
+        }
       }
-      csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", scene, variant, replicates,
+      csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}", scene, variant, replicates,
                          compress_wall, adhere_wall, cpu_mean(c, "compress", paired),
                          cpu_mean(c, "adhere", paired), value_mean(c, "compress", "steps", paired),
                          value_mean(c, "adhere", "steps", paired),
                          value_mean(c, "compress", "atom_steps_per_second", paired),
-                         value_mean(c, "adhere", "atom_steps_per_second", paired), speedup);
-      std::cout << fmt::format("| {} | {} | {} | {} | {} | {} | {} / {} |", scene, variant,
-                               replicates, show(compress_wall, "{:.1f}"),
-                               show(adhere_wall, "{:.1f}"), show(speedup, "{:.2f}"),
+                         value_mean(c, "adhere", "atom_steps_per_second", paired), speedup,
+                         cpu_speedup);
+      std::cout << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} / {} |", scene,
+                               variant, replicates, show(compress_wall, "{:.1f}"),
+                               show(adhere_wall, "{:.1f}"), show(cpu, "{:.1f}"),
+                               show(speedup, "{:.2f}"), show(cpu_speedup, "{:.2f}"),
                                show(value_mean(c, "compress", "steps", paired), "{:.0f}"),
                                show(value_mean(c, "adhere", "steps", paired), "{:.0f}"));
       for (const auto& l : labels) {
@@ -291,10 +315,13 @@ int main(int argc, char** argv) {
         std::cout << " " << (variant == "reference" ? "0" : show(err.mean, "{:+.2g}")) << " ["
                   << show(err.low, "{:.2g}") << ", " << show(err.high, "{:.2g}") << "] |";
       }
-      csv << "," << (within ? 1 : 0) << "," << (unbiased ? 1 : 0) << "\n";
+      csv << "," << (within ? 1 : 0) << "," << (unbiased ? 1 : 0) << "," << (same ? 1 : 0)
+          << "\n";
       const bool ref = variant == "reference";
+      const bool base = ref || variant == "thesis";
       std::cout << " " << (ref ? "" : within ? "yes" : "no") << " | "
-                << (ref ? "" : unbiased ? "yes" : "no") << " |\n";
+                << (ref ? "" : unbiased ? "yes" : "no") << " | "
+                << (base ? "" : same ? "yes" : "no") << " |\n";
     }
   }
   return 0;

@@ -79,6 +79,41 @@ TEST(RunChecks, RowUsesLammpsPressureForThePressureRatio) {
   EXPECT_DOUBLE_EQ(criterion_values(row, a, state).coordination_change, 0.25);
 }
 
+// With checks every 5000 steps and a change window of 25 000, the change at
+// step 30 000 is against the row at step 5000, not the previous check's
+// (25 000): Z went 4.0 (step 5000) -> 4.9 (25 000) -> 5.0 (30 000), a
+// change of 0.25 over the window and of 0.02 since the previous check.
+// Without the window the criterion would see 0.02 and hold five times
+// sooner than at the thesis's check interval.
+TEST(RunChecks, ChangeCriteriaCompareOverTheWindow) {
+  DriverState state;
+  state.has_previous = true;
+  state.previous_mean_coordination = 4.9;
+  state.previous_rattler_fraction = 0.5;
+  const double z_at[] = {3.0, 4.0, 4.5, 4.7, 4.8, 4.9};  // steps 0, 5000, ..., 25 000
+  for (int k = 0; k < 6; ++k) {
+    TimeSeriesRow r;
+    r.step = 5000 * k;
+    r.mean_coordination = z_at[k];
+    r.rattler_fraction = k == 1 ? 0.4 : 0.5;
+    state.rows.push_back(r);
+  }
+  PackingAnalysis a;
+  a.mean_coordination = 5.0;
+  a.rattler_fraction = 0.5;
+  TimeSeriesRow now;
+  now.step = 30000;
+  state.rows.push_back(now);  // the driver records the row before judging it
+  const CriterionValues windowed = criterion_values(now, a, state, 25000);
+  EXPECT_DOUBLE_EQ(windowed.coordination_change, 0.25);
+  EXPECT_DOUBLE_EQ(windowed.rattler_fraction_change, 0.25);  // 0.4 -> 0.5
+  const CriterionValues previous = criterion_values(now, a, state, 0);
+  EXPECT_NEAR(previous.coordination_change, 0.1 / 4.9, 1e-15);
+  // Before a whole window has passed there is nothing to compare with.
+  now.step = 20000;
+  EXPECT_TRUE(std::isinf(criterion_values(now, a, state, 25000).coordination_change));
+}
+
 TEST(RunChecks, ExitReportMarksWhatHeldAndWhatFired) {
   const ExitRule rule = {{{Criterion::Cundall, 0.01}, {Criterion::PressureRatio, 1e-3}},
                          Combination::All};
