@@ -67,7 +67,7 @@ std::optional<BondedPairRule> bonded_pair_rule(const json& contacts, const json&
 
 PackingStage::PackingStage() {
   spec_.name = "packing";
-  spec_.version = 1;
+  spec_.version = 2;  // 2: pruned_contacts and isostatic_excess
   spec_.section = "contacts";
   spec_.summary = "packing fraction, contacts, Z, Z_nr, rattlers and overlaps from positions";
   spec_.inputs = {packing_input()};
@@ -130,9 +130,8 @@ StageResult PackingStage::run(const StageContext& context) const {
   std::vector<geometry::Contact> all_pairs = lists.contacts;
   all_pairs.insert(all_pairs.end(), lists.near_pairs.begin(), lists.near_pairs.end());
   const std::vector<int> counts_with_bonded = geometry::contact_counts(all_pairs, n);
-  std::size_t remaining = 0;
-  const double z_nr_pruned = geometry::nonrattler_coordination_number_pruned(
-      lists.contacts, n, min_contacts, &remaining);
+  const geometry::PrunedNetwork pruned =
+      geometry::rattler_pruned_network(lists.contacts, n, min_contacts);
   const auto overlaps = geometry::summarize_relative_overlaps(lists.contacts, state.diameters);
 
   StageResult result;
@@ -145,8 +144,10 @@ StageResult PackingStage::run(const StageContext& context) const {
   result.add("z", geometry::mean_coordination_number(counts), "contacts/particle");
   result.add("z_nr", geometry::nonrattler_coordination_number(counts, min_contacts),
              "contacts/particle");
-  result.add("z_nr_pruned", z_nr_pruned, "contacts/particle");
-  result.add("nonrattler_fraction_pruned", static_cast<double>(remaining) / n);
+  result.add("z_nr_pruned", pruned.mean_coordination, "contacts/particle");
+  result.add("nonrattler_fraction_pruned", static_cast<double>(pruned.spheres) / n);
+  result.add("pruned_contacts", static_cast<double>(pruned.contacts), "contacts");
+  result.add("isostatic_excess", static_cast<double>(pruned.isostatic_excess), "contacts");
   result.add("rattler_fraction", geometry::rattler_fraction(counts, min_contacts));
   result.add("zero_contact_fraction", geometry::zero_contact_fraction(counts));
   result.add("max_relative_overlap", overlaps.max);

@@ -50,6 +50,13 @@ double nonrattler_coordination_number(const std::vector<int>& counts, int min_co
 double nonrattler_coordination_number_pruned(const std::vector<Contact>& contacts,
                                              std::size_t sphere_count, int min_contacts,
                                              std::size_t* remaining) {
+  const PrunedNetwork network = rattler_pruned_network(contacts, sphere_count, min_contacts);
+  if (remaining != nullptr) *remaining = network.spheres;
+  return network.mean_coordination;
+}
+
+PrunedNetwork rattler_pruned_network(const std::vector<Contact>& contacts,
+                                     std::size_t sphere_count, int min_contacts) {
   std::vector<int> counts = contact_counts(contacts, sphere_count);
   std::vector<char> removed(sphere_count, 0);
   // Removing a rattler lowers its partners' counts, which may make them
@@ -71,15 +78,22 @@ double nonrattler_coordination_number_pruned(const std::vector<Contact>& contact
       ++counts[contact.j];
     }
   }
-  double total = 0.0;
+  std::size_t ends = 0;  // contact ends on kept spheres: two per kept contact
   std::size_t kept = 0;
   for (std::size_t s = 0; s < sphere_count; ++s) {
     if (removed[s]) continue;
-    total += counts[s];
+    ends += static_cast<std::size_t>(counts[s]);
     ++kept;
   }
-  if (remaining != nullptr) *remaining = kept;
-  return kept == 0 ? 0.0 : total / static_cast<double>(kept);
+  PrunedNetwork network;
+  network.spheres = kept;
+  network.contacts = ends / 2;
+  if (kept > 0) {
+    network.mean_coordination = static_cast<double>(ends) / static_cast<double>(kept);
+    network.isostatic_excess = static_cast<std::int64_t>(network.contacts) -
+                               (3 * (static_cast<std::int64_t>(kept) - 1) + 1);
+  }
+  return network;
 }
 
 double rattler_fraction(const std::vector<int>& counts, int min_contacts) {

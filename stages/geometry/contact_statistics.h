@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "stages/geometry/contact_finder.h"
@@ -35,6 +36,21 @@ double nonrattler_coordination_number(const std::vector<int>& counts, int min_co
 double nonrattler_coordination_number_pruned(const std::vector<Contact>& contacts,
                                              std::size_t sphere_count, int min_contacts = 4,
                                              std::size_t* remaining = nullptr);
+
+// The network left by that pruning, and its isostatic excess: its contacts
+// minus 3 (N_nr - 1) + 1, the fewest contacts with which N_nr frictionless
+// spheres in a periodic cell can form a rigid (jammed) network in 3D
+// (Goodrich, Liu & Nagel, PRL 109, 095704 (2012): N_c^min = d (N - 1) + 1).
+// A negative excess means the network cannot be rigid however Z_nr looks
+// (docs/analysis.md); 0 when no sphere remains.
+struct PrunedNetwork {
+  std::size_t spheres = 0;
+  std::size_t contacts = 0;
+  double mean_coordination = 0.0;
+  std::int64_t isostatic_excess = 0;
+};
+PrunedNetwork rattler_pruned_network(const std::vector<Contact>& contacts,
+                                     std::size_t sphere_count, int min_contacts = 4);
 
 // Fraction of spheres with fewer than k contacts (rattlers, Sec. 2.1.2).
 double rattler_fraction(const std::vector<int>& counts, int min_contacts = 4);

@@ -52,6 +52,30 @@ TEST(ContactStatistics, PrunedNonRattlersByHand) {
   EXPECT_EQ(remaining, 5u);
 }
 
+// K5 plus a pendant sphere: the pruned network is K5, 10 contacts on 5
+// spheres; isostatic needs 3 (5 - 1) + 1 = 13, so the excess is -3 (K5 is
+// not rigid in 3D). K8 (28 contacts, 8 spheres, isostatic 22): +6.
+TEST(ContactStatistics, IsostaticExcessOfThePrunedNetworkByHand) {
+  auto complete = [](std::uint32_t n) {
+    std::vector<Contact> c;
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = i + 1; j < n; ++j) c.push_back(make_contact(i, j));
+    return c;
+  };
+  std::vector<Contact> k5 = complete(5);
+  k5.push_back(make_contact(0, 5));
+  const PrunedNetwork small = rattler_pruned_network(k5, 6, 4);
+  EXPECT_EQ(small.spheres, 5u);
+  EXPECT_EQ(small.contacts, 10u);
+  EXPECT_DOUBLE_EQ(small.mean_coordination, 4.0);
+  EXPECT_EQ(small.isostatic_excess, -3);
+  const PrunedNetwork k8 = rattler_pruned_network(complete(8), 8, 4);
+  EXPECT_EQ(k8.contacts, 28u);
+  EXPECT_EQ(k8.isostatic_excess, 6);
+  // Nothing left: no excess to speak of.
+  EXPECT_EQ(rattler_pruned_network(two_hubs(), 6, 4).isostatic_excess, 0);
+}
+
 TEST(ContactStatistics, SelfImageContactCountsTwice) {
   const std::vector<int> counts = contact_counts({make_contact(1, 1)}, 2);
   EXPECT_EQ(counts, (std::vector<int>{0, 2}));

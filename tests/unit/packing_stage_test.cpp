@@ -95,6 +95,17 @@ TEST(PackingStage, RattlerThresholdIsAParameter) {
   const StageResult result = run.run();
   EXPECT_DOUBLE_EQ(scalar(result, "z_nr"), 2.0);  // only P0 has >= 2
   EXPECT_DOUBLE_EQ(scalar(result, "rattler_fraction"), 0.8);
+  // Pruned at 2: P1 and P2 go, then P0 has none left; nothing remains.
+  EXPECT_EQ(scalar(result, "pruned_contacts"), 0);
+  EXPECT_EQ(scalar(result, "isostatic_excess"), 0);
+
+  // At 1 contact, P0-P2 and both contacts stay: 2 - (3 (3 - 1) + 1) = -5.
+  StageRun one(stage);
+  one.set_packing(hand_built());
+  one.param("rattler_contacts") = 1;
+  const StageResult kept = one.run();
+  EXPECT_EQ(scalar(kept, "pruned_contacts"), 2);
+  EXPECT_EQ(scalar(kept, "isostatic_excess"), -5);
 }
 
 TEST(PackingStage, BondedPairsWithGivenJkrParameters) {
