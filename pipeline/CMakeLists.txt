@@ -15,6 +15,7 @@ add_library(ppipe_pipeline STATIC
   sqlite_connection.cpp
   results_database.cpp
   campaign_manifest.cpp
+  campaign_owner.cpp
   worker.cpp
   job_outcome.cpp
   local_executor.cpp

@@ -45,13 +45,18 @@ json campaign_manifest(const Recipe& recipe, const Plan& plan,
           {"stages", stages}};
 }
 
-void write_campaign_manifest(const store::ContentStore& store, const std::string& campaign,
-                             const json& manifest) {
+std::filesystem::path campaign_manifest_file(const std::filesystem::path& store_dir,
+                                             const std::string& campaign) {
   // The campaign name is free text; the file name must not be.
   std::string file_name;
   for (char c : campaign) file_name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
   file_name += "-" + store::digest_hex(campaign).substr(0, 8) + ".json";
-  store::write_file_atomic(store.campaigns_dir() / file_name, manifest.dump(1));
+  return store_dir / "campaigns" / file_name;
+}
+
+void write_campaign_manifest(const store::ContentStore& store, const std::string& campaign,
+                             const json& manifest) {
+  store::write_file_atomic(campaign_manifest_file(store.root(), campaign), manifest.dump(1));
 }
 
 void index_stored_object(const store::ContentStore& store, ResultsDatabase& database,
@@ -122,10 +127,22 @@ StoredCampaign read_campaign_manifest(const fs::path& file) {
 
 std::set<std::string> keys_named_by_manifests(const store::ContentStore& store) {
   std::set<std::string> keys;
-  for (const fs::path& file : campaign_manifest_files(store)) {
+  std::vector<fs::path> files = campaign_manifest_files(store);
+  const fs::path retired = retired_manifests_dir(store.root());
+  std::error_code error;
+  if (fs::is_directory(retired, error)) {
+    for (const auto& entry : fs::directory_iterator(retired)) {
+      if (entry.path().extension() == ".json") files.push_back(entry.path());
+    }
+  }
+  for (const fs::path& file : files) {
     for (const PlanNode& node : read_campaign_manifest(file).plan.nodes) keys.insert(node.key);
   }
   return keys;
+}
+
+fs::path retired_manifests_dir(const fs::path& store_dir) {
+  return store_dir / "campaigns" / "retired";
 }
 
 std::size_t rebuild_database(store::ContentStore& store, ResultsDatabase& database,

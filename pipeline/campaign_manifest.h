@@ -29,6 +29,10 @@ nlohmann::json campaign_manifest(const Recipe& recipe, const Plan& plan,
 void write_campaign_manifest(const store::ContentStore& store, const std::string& campaign,
                              const nlohmann::json& manifest);
 
+// Where the manifest of `campaign` lives in the store at store_dir.
+std::filesystem::path campaign_manifest_file(const std::filesystem::path& store_dir,
+                                             const std::string& campaign);
+
 // A campaign as its manifest describes it.
 struct StoredCampaign {
   std::string name;
@@ -47,9 +51,14 @@ std::vector<std::filesystem::path> campaign_manifest_files(const store::ContentS
 // format or lacks a field.
 StoredCampaign read_campaign_manifest(const std::filesystem::path& file);
 
-// Every key any manifest names. Throws (as read_campaign_manifest) on the
-// first damaged manifest: what a damaged manifest references is unknown, so
-// nothing may be taken as unreferenced.
+// Where `run --replace` moves the manifest of the recipe it takes a campaign
+// name from: the keys of a retired manifest stay referenced (gc keeps them)
+// until the file is deleted; a rebuild of the database does not read them.
+std::filesystem::path retired_manifests_dir(const std::filesystem::path& store_dir);
+
+// Every key any manifest names, retired ones included. Throws (as
+// read_campaign_manifest) on the first damaged manifest: what a damaged
+// manifest references is unknown, so nothing may be taken as unreferenced.
 std::set<std::string> keys_named_by_manifests(const store::ContentStore& store);
 
 // Rebuilds the index from every campaign manifest and the objects they

@@ -321,13 +321,20 @@ void ResultsDatabase::record_plan(const Plan& plan, const std::vector<std::int64
       "INSERT INTO scene_stages(scene_id, stage, key) VALUES(?1, ?2, ?3) "
       "ON CONFLICT(scene_id, stage) DO UPDATE SET key = ?3");
   // A run that is already recorded for the same key keeps its record
-  // (status, times); anything else starts as cached or pending.
+  // (status, times): a stage that finished keeps it while its object is in
+  // the store, and a failed, invalid, skipped or interrupted attempt keeps
+  // its status and error until a later attempt of the same key finishes
+  // (record_success, record_failure), so a rerun that stops before reaching
+  // it does not erase why it failed. Anything else starts as cached or
+  // pending.
   auto run = connection_.prepare(
       "INSERT INTO stage_runs(scene_id, stage, key, stage_version, status, cache_hit) "
       "VALUES(?1, ?2, ?3, ?4, ?5, ?6) ON CONFLICT(scene_id, stage) DO UPDATE SET "
       "key = ?3, stage_version = ?4, status = ?5, cache_hit = ?6, started_at = NULL, "
       "finished_at = NULL, wall_seconds = NULL, host = NULL, error = NULL "
-      "WHERE stage_runs.key != ?3 OR stage_runs.status NOT IN ('done', 'cached') OR ?7 = 0");
+      "WHERE stage_runs.key != ?3 "
+      "OR (?7 = 1 AND stage_runs.status NOT IN ('done', 'cached')) "
+      "OR (?7 = 0 AND stage_runs.status IN ('done', 'cached', 'pending'))");
   for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
     const PlanNode& node = plan.nodes[n];
     const bool in_store = node_in_store[n];
@@ -448,8 +455,7 @@ std::optional<std::string> ResultsDatabase::stored_key(std::int64_t scene_id,
 std::vector<std::string> ResultsDatabase::referenced_keys() {
   std::vector<std::string> keys;
   auto query = connection_.prepare(
-      "SELECT DISTINCT ss.key FROM scene_stages ss JOIN scenes s ON s.scene_id = ss.scene_id "
-      "WHERE s.active = 1");
+      "SELECT DISTINCT key FROM scene_stages");
   while (query.step()) keys.push_back(query.column_text(0));
   return keys;
 }

@@ -79,7 +79,9 @@ class ResultsDatabase {
   // The key a scene's stage used last, if any.
   std::optional<std::string> stored_key(std::int64_t scene_id, const std::string& stage);
 
-  // Keys referenced by any active scene.
+  // Keys referenced by any scene, active or not: the scenes of an earlier
+  // recipe under the campaign's name (`run --replace`, a sweep narrowed)
+  // keep theirs until they are deleted.
   std::vector<std::string> referenced_keys();
 
   SqliteConnection& connection() { return connection_; }

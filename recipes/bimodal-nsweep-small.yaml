@@ -33,6 +33,9 @@ compression:
   protocol: thesis
 adhesion:
   protocol: thesis
+  # The scripts' surface energy (Eq. A.1 with E, twice the derived value;
+  # the default, E*, keeps the design overlap of 1e-2: docs/contact-models.md).
+  surface_energy_modulus: youngs
 
 # Fewer particles than the full study: 50 bins keep at least 4 particles in
 # each bin at N = 200 (the full study uses the thesis's 200).

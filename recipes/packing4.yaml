@@ -27,5 +27,8 @@ compression:
   protocol: thesis
 adhesion:
   protocol: thesis
+  # The scripts' surface energy (Eq. A.1 with E, twice the derived value;
+  # the default, E*, keeps the design overlap of 1e-2: docs/contact-models.md).
+  surface_energy_modulus: youngs
 
 outputs: [sample, place]

@@ -96,10 +96,11 @@ AdhereStage::AdhereStage() {
        "JKR surface energy gamma; absent: from equilibrium_relative_overlap by Eq. A.1"},
       {"equilibrium_relative_overlap", ParamType::Float, 1e-2, 0.0, false, std::nullopt, true,
        {}, "", "eps of Eq. A.1: gamma = M/2 (eps / 3.094)^(3/2)"},
-      {"surface_energy_modulus", ParamType::String, "youngs", std::nullopt, true, std::nullopt,
-       true, {"youngs", "effective"}, "",
-       "M in Eq. A.1: 'youngs' = E as the authors' scripts (gamma = 4.594e-4 for E = 5, twice "
-       "the derived value), 'effective' = E* as derived"},
+      {"surface_energy_modulus", ParamType::String, "effective", std::nullopt, true,
+       std::nullopt, true, {"effective", "youngs"}, "",
+       "M in Eq. A.1: 'effective' = E* as derived (gamma = 2.297e-4 for E = 5: the largest "
+       "relative overlap after adhesion is the design 1e-2, as Fig. A.4), 'youngs' = E as the "
+       "authors' scripts (twice that gamma; overlaps to 1.6e-2)"},
       {"release_speed_factor", ParamType::Float, 10.0, 0.0, true, std::nullopt, true, {}, "",
        "zero-contact particles move at factor v_s / sqrt(3) (Sec. 3.1, Appendix A.2: 10)"},
       {"release_scaling", ParamType::String, "each", std::nullopt, true, std::nullopt, true,

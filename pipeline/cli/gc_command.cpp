@@ -1,6 +1,15 @@
 // `ppipe gc`: remove store objects that no campaign references.
+//
+// Referenced are the objects that any scene recorded in the database uses
+// (active or not: the scenes of an earlier recipe under a campaign's name
+// keep theirs) and that any campaign manifest names. What is left is what a
+// changed parameter superseded. gc lists it by stage with sizes and removes
+// it only with --yes, or after a "y" on a terminal.
 #include <fmt/format.h>
+#include <unistd.h>
 
+#include <iostream>
+#include <map>
 #include <set>
 
 #include "pipeline/campaign_manifest.h"
@@ -18,7 +27,45 @@ namespace {
 struct GcArguments {
   std::string store = ".ppipe";
   bool dry_run = false;
+  bool yes = false;
 };
+
+struct Garbage {
+  std::string key, stage;
+  std::uintmax_t bytes = 0;
+};
+
+// The stage that made each object, from the database's index of objects.
+std::map<std::string, std::string> stages_of_objects(pipeline::ResultsDatabase& database) {
+  std::map<std::string, std::string> stages;
+  auto query = database.connection().prepare("SELECT key, stage FROM objects");
+  while (query.step()) stages[query.column_text(0)] = query.column_text(1);
+  return stages;
+}
+
+void print_garbage(const std::vector<Garbage>& garbage) {
+  std::map<std::string, std::pair<std::size_t, std::uintmax_t>> by_stage;
+  for (const auto& g : garbage) {
+    std::printf("  %-14s %s  %8.2f MB\n", g.stage.c_str(), g.key.c_str(),
+                static_cast<double>(g.bytes) / 1e6);
+    auto& total = by_stage[g.stage];
+    ++total.first;
+    total.second += g.bytes;
+  }
+  for (const auto& [stage, total] : by_stage) {
+    std::printf("%s: %zu objects, %.1f MB\n", stage.c_str(), total.first,
+                static_cast<double>(total.second) / 1e6);
+  }
+}
+
+bool confirmed(std::size_t count, std::uintmax_t bytes) {
+  std::printf("remove these %zu objects (%.1f MB)? [y/N] ", count,
+              static_cast<double>(bytes) / 1e6);
+  std::fflush(stdout);
+  std::string answer;
+  std::getline(std::cin, answer);
+  return answer == "y" || answer == "Y" || answer == "yes";
+}
 
 std::uintmax_t folder_bytes(const fs::path& dir) {
   std::uintmax_t bytes = 0;
@@ -55,38 +102,60 @@ int collect_garbage(const GcArguments& args) {
                              "up that campaign's results)");
   }
   for (const auto& key : workspace.database->referenced_keys()) referenced.insert(key);
-  std::size_t removed = 0;
+  const auto stages = stages_of_objects(*workspace.database);
+  std::vector<Garbage> garbage;
   std::uintmax_t bytes = 0;
   for (const auto& key : workspace.store->list_objects()) {
     if (referenced.count(key)) continue;
-    // A run in progress may be about to use it; leave objects it holds.
-    store::FileLock lock = store::FileLock::try_acquire(workspace.store->lock_file(key));
-    if (!lock.locked()) continue;
-    bytes += folder_bytes(workspace.store->object_dir(key));
-    ++removed;
-    if (args.dry_run) {
-      std::printf("would remove %s\n", key.c_str());
-    } else {
-      workspace.store->remove_object(key);
-      auto forget = workspace.database->connection().prepare(
-          "DELETE FROM objects WHERE key = ?1");
-      forget.bind(1, key);
-      forget.step();
+    const auto stage = stages.find(key);
+    garbage.push_back({key, stage == stages.end() ? std::string("(unindexed)") : stage->second,
+                       folder_bytes(workspace.store->object_dir(key))});
+    bytes += garbage.back().bytes;
+  }
+  if (!garbage.empty()) print_garbage(garbage);
+  if (args.dry_run) {
+    std::printf("would remove %zu unreferenced objects (%.1f MB)\n", garbage.size(),
+                static_cast<double>(bytes) / 1e6);
+    for (const auto& key : workspace.store->list_staging()) {
+      if (!referenced.count(key)) std::printf("would remove staging %s\n", key.c_str());
     }
+    return kExitOk;
+  }
+  if (!garbage.empty() && !args.yes) {
+    if (!::isatty(STDIN_FILENO)) {
+      std::fprintf(stderr,
+                   "ppipe gc: nothing was removed; run it with --yes to remove these %zu "
+                   "objects, or on a terminal to be asked\n",
+                   garbage.size());
+      return kExitBadInput;
+    }
+    if (!confirmed(garbage.size(), bytes)) {
+      std::printf("nothing was removed\n");
+      return kExitOk;
+    }
+  }
+  std::size_t removed = 0;
+  bytes = 0;
+  for (const auto& g : garbage) {
+    // A run in progress may be about to use it; leave objects it holds.
+    store::FileLock lock = store::FileLock::try_acquire(workspace.store->lock_file(g.key));
+    if (!lock.locked()) continue;
+    workspace.store->remove_object(g.key);
+    auto forget = workspace.database->connection().prepare("DELETE FROM objects WHERE key = ?1");
+    forget.bind(1, g.key);
+    forget.step();
+    ++removed;
+    bytes += g.bytes;
   }
   // Staging folders of keys nobody wants any more (and nobody holds).
   for (const auto& key : workspace.store->list_staging()) {
     if (referenced.count(key)) continue;
     store::FileLock lock = store::FileLock::try_acquire(workspace.store->lock_file(key));
     if (!lock.locked()) continue;
-    if (args.dry_run) {
-      std::printf("would remove staging %s\n", key.c_str());
-    } else {
-      workspace.store->discard_staging(key);
-    }
+    workspace.store->discard_staging(key);
   }
-  std::printf("%s %zu unreferenced objects (%.1f MB)\n", args.dry_run ? "would remove" : "removed",
-              removed, static_cast<double>(bytes) / 1e6);
+  std::printf("removed %zu unreferenced objects (%.1f MB)\n", removed,
+              static_cast<double>(bytes) / 1e6);
   return kExitOk;
 }
 
@@ -97,6 +166,7 @@ void add_gc_command(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand("gc", "Remove store objects that no campaign references");
   command->add_option("--store", args->store, "the store folder")->capture_default_str();
   command->add_flag("--dry-run", args->dry_run, "only list what would be removed");
+  command->add_flag("-y,--yes", args->yes, "remove without asking");
   command->callback([args, &exit_code] {
     make_absolute(args->store);
     exit_code = guarded("gc", [&] { return collect_garbage(*args); });

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "pipeline/cli/absolute_paths.h"
+#include "pipeline/campaign_owner.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/dry_run.h"
 #include "pipeline/interrupt.h"
@@ -27,6 +28,7 @@ struct RunArguments {
   bool dry_run = false;
   bool keep_going = false;
   bool quiet = false;
+  bool replace = false;
 };
 
 // Workers run the very file this process runs, through /proc/<pid>/exe:
@@ -52,6 +54,7 @@ int run(const RunArguments& args) {
   // Validate before the store is touched: a bad recipe changes nothing.
   const auto recipe = pipeline::load_recipe(args.recipe, stages::default_registry());
   const std::filesystem::path store_dir = pipeline::store_dir_for(args.recipe, args.store);
+  pipeline::check_campaign_owner(store_dir, recipe.campaign, recipe.file, args.replace);
   if (args.dry_run) return print_dry_run(recipe, store_dir);
   auto workspace = pipeline::open_workspace(store_dir);
   // Held shared until this process ends: `ppipe gc` takes it exclusively,
@@ -59,6 +62,13 @@ int run(const RunArguments& args) {
   // gc is under way (it is short).
   const store::FileLock campaign_running =
       store::FileLock::acquire_shared(workspace.store->store_lock_file());
+  if (args.replace) {
+    if (const auto retired = pipeline::retire_other_owner(store_dir, recipe.campaign, recipe.file)) {
+      std::printf("campaign '%s' now belongs to %s; the objects of its earlier recipe are kept "
+                  "until %s is deleted\n",
+                  recipe.campaign.c_str(), recipe.file.c_str(), retired->c_str());
+    }
+  }
   const unsigned jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
   lammps::pin_lammps_driver(store_dir / "bin");
   pipeline::LocalExecutor executor(own_executable(), jobs);
@@ -94,6 +104,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
   command->add_flag("-k,--keep-going", args->keep_going,
                     "after a failure, run everything that does not depend on it");
   command->add_flag("-q,--quiet", args->quiet, "print failures and the summary only");
+  command->add_flag("--replace", args->replace,
+                    "let this recipe take over a campaign name another recipe file ran");
   command->callback([args, &exit_code] {
     make_absolute(args->recipe);
     make_absolute(args->store);

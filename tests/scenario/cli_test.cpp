@@ -124,7 +124,7 @@ TEST(Cli, GcRemovesWhatNoCampaignReferences) {
   const std::string store = (dir / ".ppipe").string();
   const auto dry = ppipe({"gc", "--store", store, "--dry-run"});
   EXPECT_NE(dry.out.find("would remove 2 unreferenced objects"), std::string::npos) << dry.out;
-  const auto gc = ppipe({"gc", "--store", store});
+  const auto gc = ppipe({"gc", "--store", store, "--yes"});
   EXPECT_NE(gc.out.find("removed 2 unreferenced objects"), std::string::npos) << gc.out;
   EXPECT_EQ(stages_ran(ppipe({"run", recipe.string()}).out), 0);  // nothing needed was lost
 }

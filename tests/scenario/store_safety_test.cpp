@@ -71,7 +71,7 @@ TEST(StoreSafety, GcRefusesWhenAManifestIsDamaged) {
   const fs::path manifest = only_manifest(store);
   fs::resize_file(manifest, 100);
 
-  const auto gc = ppipe({"gc", "--store", store.string()});
+  const auto gc = ppipe({"gc", "--store", store.string(), "--yes"});
   EXPECT_EQ(gc.exit_code, 3) << gc.out << gc.err;
   EXPECT_NE(gc.err.find("damaged campaign manifest " + manifest.string()), std::string::npos)
       << gc.err;
@@ -118,12 +118,12 @@ TEST(StoreSafety, GcRefusesWhileTheStoreLockIsHeldShared) {
   {
     const auto held = store::FileLock::acquire_shared(store / "locks" / "store.lock");
     ASSERT_TRUE(held.locked());
-    const auto gc = ppipe({"gc", "--store", store.string()});
+    const auto gc = ppipe({"gc", "--store", store.string(), "--yes"});
     EXPECT_EQ(gc.exit_code, 3);
     EXPECT_NE(gc.err.find("a campaign is running on this store"), std::string::npos) << gc.err;
     EXPECT_EQ(object_count(store), objects);
   }
-  const auto gc = ppipe({"gc", "--store", store.string()});
+  const auto gc = ppipe({"gc", "--store", store.string(), "--yes"});
   EXPECT_EQ(gc.exit_code, 0) << gc.err;
   EXPECT_NE(gc.out.find("removed 2 unreferenced objects"), std::string::npos) << gc.out;
 }
@@ -143,7 +143,7 @@ TEST(StoreSafety, GcRefusesWhileACampaignRuns) {
     running = fs::exists(store / "staging", ec) && !fs::is_empty(store / "staging", ec);
   }
   ASSERT_TRUE(running) << "the campaign never started a stage";
-  const auto gc = ppipe({"gc", "--store", store.string()});
+  const auto gc = ppipe({"gc", "--store", store.string(), "--yes"});
   int status = 0;
   const bool still_running = ::waitpid(pid, &status, WNOHANG) == 0;
   const auto run = wait_process(pid, dir / "out", dir / "err");
@@ -174,7 +174,7 @@ TEST(StoreSafety, DryRunThenGcKeepsTheOriginalResults) {
   EXPECT_NE(dry.out.find("would run: place ("), std::string::npos) << dry.out;
   EXPECT_EQ(snapshot(store), before);  // not one byte written
 
-  const auto gc = ppipe({"gc", "--store", store.string()});
+  const auto gc = ppipe({"gc", "--store", store.string(), "--yes"});
   EXPECT_EQ(gc.exit_code, 0) << gc.err;
   EXPECT_NE(gc.out.find("removed 0 unreferenced objects"), std::string::npos) << gc.out;
   write_recipe(dir, small_recipe(2, 100));

@@ -77,13 +77,33 @@ TEST(AdhereStage, DefaultsAreTheThesisProtocol) {
   EXPECT_EQ(param(stage, "enabled").default_value, true);
   EXPECT_TRUE(param(stage, "surface_energy").default_value.is_null());
   EXPECT_EQ(param(stage, "equilibrium_relative_overlap").default_value, 1e-2);
-  EXPECT_EQ(param(stage, "surface_energy_modulus").default_value, "youngs");
+  // The derived Eq. A.1 (E*), not the scripts' E: docs/contact-models.md.
+  EXPECT_EQ(param(stage, "surface_energy_modulus").default_value, "effective");
+  EXPECT_EQ(param(stage, "change_window").default_value, 25000);
   EXPECT_EQ(param(stage, "release_speed_factor").default_value, 10.0);
   EXPECT_EQ(param(stage, "timestep_fraction").default_value, 10.0);
   EXPECT_EQ(param(stage, "zero_contact_tolerance").default_value, 0.01);
   EXPECT_EQ(param(stage, "rattler_change_tolerance").default_value, 0.01);
   EXPECT_EQ(param(stage, "coordination_change_tolerance").default_value, 0.01);
   EXPECT_EQ(param(stage, "exit_when").default_value, "all");
+}
+
+// Eq. A.1, gamma = M/2 (eps / 3.0937)^(3/2) with eps = 1e-2, by hand:
+// (1e-2 / 3.0937)^(3/2) = 1.83773e-4; M = E* = 5 / 2 gives 2.2972e-4 (the
+// default), M = E = 5 the scripts' 4.5943e-4; a given gamma wins.
+TEST(AdhereStage, SurfaceEnergyFromEquationA1) {
+  const json defaults = {{"surface_energy", nullptr},
+                         {"youngs_modulus", 5.0},
+                         {"poisson_ratio", 0.0},
+                         {"equilibrium_relative_overlap", 1e-2},
+                         {"surface_energy_modulus", "effective"}};
+  EXPECT_NEAR(adhesion_surface_energy(defaults), 2.2972e-4, 1e-7);
+  json scripts = defaults;
+  scripts["surface_energy_modulus"] = "youngs";
+  EXPECT_NEAR(adhesion_surface_energy(scripts), 4.5943e-4, 2e-7);
+  json given = defaults;
+  given["surface_energy"] = 1e-3;
+  EXPECT_EQ(adhesion_surface_energy(given), 1e-3);
 }
 
 TEST(PackingSource, AnalysisReadsAdhereUnlessAdhesionIsOff) {
