@@ -44,6 +44,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(SQLite3 REQUIRED)
+# Boost.Math (header-only, Debian libboost-dev): distributions, special functions.
+find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_package(LAMMPS CONFIG REQUIRED)

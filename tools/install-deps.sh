@@ -9,7 +9,7 @@ packages=(
   lammps liblammps-dev openmpi-bin libopenmpi-dev
   voro++-dev libhdf5-dev libyaml-cpp-dev libsqlite3-dev sqlite3
   libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libcli11-dev
-  nlohmann-json3-dev libxxhash-dev libeigen3-dev
+  nlohmann-json3-dev libxxhash-dev libeigen3-dev libboost-dev
 )
 # The fuzz target of the recipe reader needs clang and its libFuzzer
 # (tools/bench/fuzz_recipe.sh); the rest of the project builds with gcc.

@@ -1,11 +1,9 @@
 // Distribution functions and quantiles of the normal, chi-square and
 // Student t distributions, for confidence intervals of ensemble statistics
 // (thesis Appendix C.2: chi-square intervals of a standard deviation).
-// Written from the definitions: the regularised incomplete gamma and beta
-// functions (Abramowitz & Stegun 6.5, 26.5; DLMF 8.2, 8.11, 8.17), their
-// series and continued fractions, and safeguarded Newton iterations for the
-// inverses. Accurate to about 1e-11 relative for 0.5 to 1e6 degrees of
-// freedom and probabilities 1e-8 .. 1 - 1e-9.
+// Boost.Math's distributions and special functions behind the project's
+// contract (std::invalid_argument on bad arguments; the upper tail used for
+// p > 1/2); tests/physics compare them with tabulated values.
 #pragma once
 
 namespace ppipe::physics {
@@ -26,15 +24,13 @@ double regularized_incomplete_beta(double a, double b, double x);
 // Chi-square distribution with k > 0 degrees of freedom:
 // F(x; k) = P(k/2, x/2) (Abramowitz & Stegun 26.4.19).
 double chi_square_cdf(double x, double degrees_of_freedom);
-// x with F(x; k) = p, for p in (0, 1): the Wilson-Hilferty approximation
-// (Wilson & Hilferty 1931; A&S 26.4.17) refined by Newton's method on F.
+// x with F(x; k) = p, for p in (0, 1).
 double chi_square_quantile(double p, double degrees_of_freedom);
 
 // Student t distribution with nu > 0 degrees of freedom:
 // F(t; nu) = 1 - I_{nu/(nu+t^2)}(nu/2, 1/2) / 2 for t >= 0 (A&S 26.7.1, 26.5.27).
 double student_t_cdf(double t, double degrees_of_freedom);
-// t with F(t; nu) = p, for p in (0, 1): Cornish-Fisher start (A&S 26.7.5)
-// refined by Newton's method on F.
+// t with F(t; nu) = p, for p in (0, 1).
 double student_t_quantile(double p, double degrees_of_freedom);
 
 }  // namespace ppipe::physics

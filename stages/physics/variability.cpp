@@ -7,6 +7,7 @@
 #include <string>
 
 #include "stages/physics/distribution_quantiles.h"
+#include "stages/physics/sampling_statistics.h"
 
 namespace ppipe::physics {
 namespace {
@@ -184,15 +185,10 @@ ScaleFactorDistribution scale_factor_distribution(const std::vector<double>& obs
   return result;
 }
 
-// Hyndman & Fan (1996), definition 7: h = (n - 1) p, interpolate between
-// the order statistics floor(h) and floor(h) + 1.
+// The project's one type-7 quantile is percentile() (sampling_statistics.h).
 double quantile(std::vector<double> values, double p) {
   if (values.empty()) throw std::invalid_argument("quantile of no values");
-  std::sort(values.begin(), values.end());
-  const double h = (static_cast<double>(values.size()) - 1.0) * std::clamp(p, 0.0, 1.0);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, values.size() - 1);
-  return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
+  return percentile(std::move(values), 100.0 * std::clamp(p, 0.0, 1.0));
 }
 
 }  // namespace ppipe::physics
