@@ -5,6 +5,7 @@ add_library(ppipe_pipeline STATIC
   recipe_values.cpp
   recipe_file.cpp
   recipe_yaml.cpp
+  execution_settings.cpp
   sweep_size.cpp
   scene_checks.cpp
   utf8.cpp
@@ -18,6 +19,15 @@ add_library(ppipe_pipeline STATIC
   worker.cpp
   job_outcome.cpp
   local_executor.cpp
+  slurm/command_runner.cpp
+  slurm/slurm_client.cpp
+  slurm/slurm_command_client.cpp
+  slurm/slurm_job_record.cpp
+  slurm/slurm_submission.cpp
+  slurm/slurm_outcome.cpp
+  slurm/stage_resources.cpp
+  slurm/worker_binary.cpp
+  slurm/slurm_executor.cpp
   in_process_executor.cpp
   interrupt.cpp
   status_printer.cpp

@@ -19,7 +19,11 @@ struct Job {
   std::string description;        // for the status line
 };
 
-enum class JobStatus { Succeeded, Failed, PhysicallyInvalid, Cancelled };
+// Lost: the job did not get to finish for a reason outside the stage (a
+// scheduler's time limit, a failed node, a preemption, a cancel from
+// outside): the orchestrator runs it again, up to its retry limit, and a
+// LAMMPS stage resumes from its checkpoints.
+enum class JobStatus { Succeeded, Failed, PhysicallyInvalid, Cancelled, Lost };
 
 struct JobOutcome {
   std::string key;
@@ -38,9 +42,15 @@ class Executor {
   virtual std::size_t capacity() const = 0;
   virtual std::size_t running() const = 0;
   virtual void start(const Job& job) = 0;
+  // Takes over the job an earlier, killed run left computing `job.key`
+  // (queued, running, or finished since) instead of starting it again;
+  // false when there is none. Called before the job folder is prepared,
+  // which must then stay as it is. Its outcome comes from wait_for_one.
+  virtual bool adopt(const Job& /*job*/) { return false; }
   // The outcome of one finished job, or nothing if none finished in time.
   virtual std::optional<JobOutcome> wait_for_one(std::chrono::milliseconds timeout) = 0;
-  // Stops every running job; their outcomes are not reported.
+  // Stops every running job (this campaign's, and only those); their
+  // outcomes are not reported.
   virtual void cancel_all() = 0;
 };
 

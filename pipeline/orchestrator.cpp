@@ -52,6 +52,7 @@ struct Orchestrator::Schedule {
   std::set<std::string> failed_keys;  // inputs that failed or were skipped, for group nodes
   std::map<std::size_t, std::vector<bool>> member_ok;  // group node -> which members are usable
   std::size_t skipped_groups = 0;
+  std::map<std::size_t, int> retried;  // node -> times run again after a lost job
   std::shared_ptr<spdlog::logger> log;
 };
 
@@ -106,6 +107,15 @@ void Orchestrator::make_ready(std::size_t n, Schedule& schedule) {
 
 void Orchestrator::start_job(std::size_t n, Schedule& schedule) {
   const PlanNode& node = plan_.nodes[n];
+  const Job job{node.key, node.stage, store_.staging_dir(node.key), describe(node)};
+  if (executor_.adopt(job)) {
+    // An earlier run's job still computes this key (or finished since):
+    // its folder is left as it is, and nothing is submitted twice.
+    schedule.state[n] = NodeState::Running;
+    schedule.last_started_key = node.key;
+    schedule.log->info("re-attached to {} key {}", describe(node), node.key);
+    return;
+  }
   const fs::path out = store_.prepare_output(node.key);
   json inputs = json::object();
   json members = json::array();
@@ -145,7 +155,7 @@ void Orchestrator::start_job(std::size_t n, Schedule& schedule) {
   fs::remove(store_.staging_dir(node.key) / "failure.json", ec);
   fs::remove(store_.staging_dir(node.key) / "progress.txt", ec);
   fs::remove(store_.staging_dir(node.key) / "usage.json", ec);
-  executor_.start({node.key, node.stage, store_.staging_dir(node.key), describe(node)});
+  executor_.start(job);
   schedule.state[n] = NodeState::Running;
   schedule.last_started_key = node.key;
   schedule.log->info("start {} key {}", describe(node), node.key);
@@ -183,6 +193,25 @@ void Orchestrator::finish_job(const JobOutcome& outcome, Schedule& schedule, Run
 
   JobStatus status = outcome.status;
   std::string message = outcome.message;
+  if (status == JobStatus::Lost) {
+    int& retried = schedule.retried[n];
+    if (retried < options.retries) {
+      // Checkpoints stay in staging/<key>/checkpoints: a LAMMPS stage
+      // continues where the lost attempt stopped.
+      ++retried;
+      --schedule.finished;
+      const std::string line = fmt::format("{}; running it again (retry {} of {})", message,
+                                           retried, options.retries);
+      schedule.log->warn("lost {}: {}", description, line);
+      printer_.info(fmt::format("lost {}: {}", description, line));
+      schedule.running.erase(it);  // releases the lock; start_job takes it again
+      schedule.state[n] = NodeState::Ready;
+      schedule.ready.push_front(n);
+      return;
+    }
+    status = JobStatus::Failed;
+    message = fmt::format("{} (after {} retr{})", message, retried, retried == 1 ? "y" : "ies");
+  }
   json result;
   if (status == JobStatus::Succeeded) {
     try {

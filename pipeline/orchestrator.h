@@ -23,6 +23,9 @@ namespace ppipe::pipeline {
 // database and the manifest before anything runs (pipeline/dry_run.h).
 struct RunOptions {
   bool keep_going = false;  // on a failure, run everything that does not depend on it
+  // How often a job the executor lost (JobStatus::Lost: a node failed, a
+  // time limit struck) is run again before it counts as failed.
+  int retries = 0;
 };
 
 struct RunSummary {

@@ -82,7 +82,8 @@ const std::vector<ParamSpec>& component_fields() {
 namespace {
 
 const std::vector<std::string> kTopLevelCoreKeys = {"campaign", "description", "seed",
-                                                    "components", "sweep", "outputs"};
+                                                    "components", "sweep", "outputs",
+                                                    "execution"};
 
 const ParamSpec* find_spec(const std::vector<ParamSpec>& specs, const std::string& name) {
   for (const auto& s : specs) {
@@ -138,6 +139,9 @@ class Loader {
     recipe.params = scene_parameters(recipe, {});
     recipe.sweep = load_sweep(root["sweep"], recipe.params);
     recipe.outputs = load_outputs(root["outputs"]);
+    std::vector<std::string> stage_names;
+    for (const stages::Stage* stage : registry_.all()) stage_names.push_back(stage->spec().name);
+    recipe.execution = load_execution_settings(root["execution"], file_, stage_names);
     check_scenes(recipe, registry_);
     return recipe;
   }

@@ -12,15 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/execution_settings.h"
+#include "pipeline/source_location.h"
 #include "stages/registry.h"
 
 namespace ppipe::pipeline {
-
-struct SourceLocation {
-  std::string file;
-  int line = 0;    // 1-based; 0 when unknown
-  int column = 0;  // 1-based
-};
 
 // Bad input. what() is the one line a user sees: "FILE:LINE:COL: message".
 class RecipeError : public std::runtime_error {
@@ -77,6 +73,8 @@ struct Recipe {
   // Where the file sets things, for messages about rules across fields:
   // "section" (the section's key), "section.name" (a parameter's value).
   std::map<std::string, SourceLocation> locations;
+  // Where the stages run (the `execution:` section); never part of a key.
+  ExecutionSettings execution;
 };
 
 // Parses and validates; throws RecipeError (syntax, unknown key with the

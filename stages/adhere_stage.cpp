@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "stages/lammps/lammps_stage_params.h"
 #include "stages/lammps_protocols.h"
@@ -82,6 +83,10 @@ AdhereStage::AdhereStage() {
   // Only for the direction of a released particle that is exactly at rest.
   spec_.uses_seed = true;
   spec_.tool_identity = kLammpsToolIdentity;
+  // The fit over N = 200 ... 10 000 (docs/performance.md, "The full study"):
+  // adhesion ends after 50 000-60 000 steps at every N.
+  spec_.cost.cpu_seconds = [](double n) { return 0.0233 * std::pow(n, 1.02); };
+  spec_.cost.ranks_param = "mpi_ranks";
   spec_.params = {
       {"enabled", ParamType::Bool, true, std::nullopt, true, std::nullopt, true, {}, "",
        "run the adhesion stage; false: tessellation and analysis take the compress output",

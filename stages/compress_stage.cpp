@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "stages/geometry/periodic_cell.h"
 #include "stages/lammps/lammps_stage_params.h"
 #include "stages/lammps_protocols.h"
@@ -64,6 +66,10 @@ CompressStage::CompressStage() {
   // stands in for their temperature), so no random numbers are drawn.
   spec_.uses_seed = false;
   spec_.tool_identity = kLammpsToolIdentity;
+  // The fit over N = 200 ... 10 000 (docs/performance.md, "The full study"):
+  // more steps as N grows, hence the exponent above 1.
+  spec_.cost.cpu_seconds = [](double n) { return 0.0113 * std::pow(n, 1.24); };
+  spec_.cost.ranks_param = "mpi_ranks";
   spec_.params = lammps::contact_material_params();
   const std::vector<ParamSpec> own = {
       {"pressure", ParamType::Float, 1e-6, 0.0, false, std::nullopt, true, {}, "lj pressure",

@@ -109,6 +109,14 @@ struct ParamPreset {
   nlohmann::json values = nlohmann::json::object();  // parameter name -> value
 };
 
+// What one run of a stage costs, for the resources a scheduler is asked
+// for: CPU seconds on one core for N particles (a measured fit) and the
+// section parameter that holds its MPI ranks.
+struct CostModel {
+  std::function<double(double particles)> cpu_seconds;  // unset: seconds at most
+  std::string ranks_param;  // empty: the stage uses one core
+};
+
 struct StageSpec {
   std::string name;
   int version = 1;
@@ -134,6 +142,7 @@ struct StageSpec {
   // The fewest particles the stage can work with (a LAMMPS run of a
   // handful of spheres only burns its step budget); 0: any number.
   std::uint64_t min_particles = 0;
+  CostModel cost;
 };
 
 // One member scene of a group stage.

@@ -29,6 +29,25 @@ ppipe_test_folder(geometry ppipe_geometry)
 ppipe_test_folder(lammps ppipe_lammps)
 ppipe_test_folder(unit ppipe_pipeline ppipe_stages ppipe_store ppipe_physics)
 ppipe_test_folder(scenario ppipe_pipeline)
+# The Slurm scenarios share one local Slurm, started and stopped around
+# them by the program itself (tools/local-slurm/), so they are one ctest
+# test, label "slurm" (ctest -L slurm). Without root they are skipped, and
+# ctest reports them as skipped, not passed.
+file(GLOB slurm_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slurm/*_test.cpp)
+file(GLOB slurm_support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_executable(ppipe_slurm_tests ${slurm_sources} ${slurm_support})
+target_link_libraries(ppipe_slurm_tests PRIVATE ppipe_pipeline GTest::gtest_main)
+target_compile_definitions(ppipe_slurm_tests PRIVATE
+  PPIPE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PPIPE_SOURCE_DIR="${PPIPE_ROOT}"
+  PPIPE_BINARY="$<TARGET_FILE:ppipe>")
+add_test(NAME slurm_campaign COMMAND ppipe_slurm_tests)
+set_tests_properties(slurm_campaign PROPERTIES
+  LABELS slurm
+  TIMEOUT 600
+  SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+  RESOURCE_LOCK local_slurm)
+
 add_subdirectory(bench)   # benchmark programs (tools/bench/ runs them); not tests
 if(PPIPE_FUZZ)
   add_subdirectory(fuzz)  # the recipe reader's fuzz target (tools/bench/fuzz_recipe.sh)

@@ -10,6 +10,8 @@ packages=(
   voro++-dev libhdf5-dev libyaml-cpp-dev libsqlite3-dev sqlite3
   libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libcli11-dev
   nlohmann-json3-dev libxxhash-dev libeigen3-dev
+  # The Slurm tests start a real single-node Slurm (tools/local-slurm/).
+  slurmctld slurmd slurm-client munge
 )
 # The fuzz target of the recipe reader needs clang and its libFuzzer
 # (tools/bench/fuzz_recipe.sh); the rest of the project builds with gcc.
@@ -30,5 +32,13 @@ fi
 echo "install-deps: installing ${missing[*]}"
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+# Without systemd, the packages' install scripts would start munged and the
+# Slurm daemons on their default paths, which nothing here would track or
+# stop: a policy that refuses service starts prevents it during the install.
+if [ ! -e /usr/sbin/policy-rc.d ]; then
+  printf '#!/bin/sh\nexit 101\n' | "${sudo_cmd[@]}" tee /usr/sbin/policy-rc.d >/dev/null
+  "${sudo_cmd[@]}" chmod 755 /usr/sbin/policy-rc.d
+  trap '"${sudo_cmd[@]}" rm -f /usr/sbin/policy-rc.d' EXIT
+fi
 "${sudo_cmd[@]}" apt-get update -qq
 DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -2,7 +2,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
+#include <memory>
 #include <thread>
 
 #include "pipeline/cli/absolute_paths.h"
@@ -11,6 +13,10 @@
 #include "pipeline/interrupt.h"
 #include "pipeline/local_executor.h"
 #include "pipeline/orchestrator.h"
+#include "pipeline/slurm/slurm_command_client.h"
+#include "pipeline/slurm/slurm_executor.h"
+#include "pipeline/slurm/stage_resources.h"
+#include "pipeline/slurm/worker_binary.h"
 #include "pipeline/workspace.h"
 #include "stages/lammps/lammps_stage_runner.h"
 #include "stages/registry.h"
@@ -27,6 +33,7 @@ struct RunArguments {
   bool dry_run = false;
   bool keep_going = false;
   bool quiet = false;
+  std::string executor;  // empty: the recipe's execution.executor
 };
 
 // Workers run the very file this process runs, through /proc/<pid>/exe:
@@ -37,6 +44,19 @@ struct RunArguments {
 // and the workers never outlive it (PDEATHSIG).
 std::filesystem::path own_executable() {
   return std::filesystem::path("/proc") / std::to_string(::getpid()) / "exe";
+}
+
+// The name every Slurm job of the campaign carries (squeue --name finds
+// them with one call): the campaign's name in the characters job names
+// and comma-separated name lists take without quoting.
+std::string slurm_job_name(const std::string& campaign) {
+  std::string name = "ppipe-";
+  for (const char c : campaign) {
+    const bool plain = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+    name += plain ? c : '_';
+    if (name.size() >= 64) break;
+  }
+  return name;
 }
 
 int print_dry_run(const pipeline::Recipe& recipe, const std::filesystem::path& store_dir) {
@@ -51,23 +71,53 @@ int run(const RunArguments& args) {
   const auto started = std::chrono::steady_clock::now();
   // Validate before the store is touched: a bad recipe changes nothing.
   const auto recipe = pipeline::load_recipe(args.recipe, stages::default_registry());
+  pipeline::ExecutorKind kind = recipe.execution.executor;
+  if (!args.executor.empty()) kind = *pipeline::executor_kind_from_name(args.executor);
   const std::filesystem::path store_dir = pipeline::store_dir_for(args.recipe, args.store);
   if (args.dry_run) return print_dry_run(recipe, store_dir);
+  std::unique_ptr<pipeline::SlurmCommandClient> slurm;
+  if (kind == pipeline::ExecutorKind::Slurm) {
+    slurm = std::make_unique<pipeline::SlurmCommandClient>();
+    try {
+      slurm->check_reachable();
+    } catch (const pipeline::SlurmError& e) {
+      throw std::invalid_argument(std::string("--executor slurm: ") + e.what() +
+                                  " (is Slurm installed here, and SLURM_CONF set?)");
+    }
+  }
   auto workspace = pipeline::open_workspace(store_dir);
   // Held shared until this process ends: `ppipe gc` takes it exclusively,
   // so it never removes what this campaign is about to use. Waits while a
   // gc is under way (it is short).
   const store::FileLock campaign_running =
       store::FileLock::acquire_shared(workspace.store->store_lock_file());
-  const unsigned jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
   lammps::pin_lammps_driver(store_dir / "bin");
-  pipeline::LocalExecutor executor(own_executable(), jobs);
   auto printer = pipeline::StatusPrinter::for_stdout(args.quiet);
-  pipeline::install_interrupt_handlers();
-  pipeline::Orchestrator orchestrator(recipe, stages::default_registry(), *workspace.store,
-                                      *workspace.database, executor, printer);
   pipeline::RunOptions options;
   options.keep_going = args.keep_going;
+  std::unique_ptr<pipeline::Executor> executor;
+  if (kind == pipeline::ExecutorKind::Slurm) {
+    pipeline::SlurmSettings settings = recipe.execution.slurm;
+    if (args.jobs > 0) settings.max_jobs_in_flight = args.jobs;
+    options.retries = settings.retries;
+    pipeline::SlurmExecutorConfig config;
+    config.worker_binary = pipeline::pin_worker_binary(store_dir / "bin");
+    config.job_name = slurm_job_name(recipe.campaign);
+    config.submissions_dir = store_dir / "staging" / "slurm" / config.job_name;
+    config.settings = settings;
+    config.resources = [settings](const pipeline::Job& job) {
+      return pipeline::resources_for_job(job, stages::default_registry(), settings);
+    };
+    config.report = [&printer](const std::string& line) { printer.info(line); };
+    executor = std::make_unique<pipeline::SlurmExecutor>(*slurm, std::move(config));
+  } else {
+    const unsigned jobs =
+        args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
+    executor = std::make_unique<pipeline::LocalExecutor>(own_executable(), jobs);
+  }
+  pipeline::install_interrupt_handlers();
+  pipeline::Orchestrator orchestrator(recipe, stages::default_registry(), *workspace.store,
+                                      *workspace.database, *executor, printer);
   const auto summary = orchestrator.run(options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -89,11 +139,17 @@ void add_run_command(CLI::App& app, int& exit_code) {
       "run", "Run a campaign: plan it, run what the store lacks, record every result");
   command->add_option("recipe", args->recipe, "the recipe (YAML)")->required();
   command->add_option("--store", args->store, "the store folder (default: .ppipe/ beside the recipe)");
-  command->add_option("-j,--jobs", args->jobs, "parallel stage slots (default: the number of cores)");
+  command->add_option("-j,--jobs", args->jobs,
+                      "parallel stage slots (default: the number of cores); with Slurm, the "
+                      "most jobs in flight (default: execution.max_jobs_in_flight)");
   command->add_flag("--dry-run", args->dry_run, "only plan: say what would run and what is cached");
   command->add_flag("-k,--keep-going", args->keep_going,
                     "after a failure, run everything that does not depend on it");
   command->add_flag("-q,--quiet", args->quiet, "print failures and the summary only");
+  command->add_option("--executor", args->executor,
+                      "where stages run: local (this machine) or slurm (sbatch from here); "
+                      "default: the recipe's execution.executor, else local")
+      ->check(CLI::IsMember({"local", "slurm"}));
   command->callback([args, &exit_code] {
     make_absolute(args->recipe);
     make_absolute(args->store);
