@@ -172,14 +172,14 @@ void SlurmExecutor::submit_array(const ResourceRequest& resources, const std::ve
     return;
   }
   refused_submissions_ = 0;
+  try {
+    write_array_job_id(files.dir, array_job_id);
+  } catch (const std::exception&) {
+    // The records without the id still find the tasks by their script.
+  }
   std::map<std::string, int> stages;
   for (std::size_t t = 0; t < jobs.size(); ++t) {
     records[t].array_job_id = array_job_id;
-    try {
-      write_slurm_record(jobs[t].job_dir, records[t]);
-    } catch (const std::exception&) {
-      // The record without the id still finds the task by its script.
-    }
     in_flight_[jobs[t].key] = {jobs[t], records[t], Clock::now()};
     ++stages[jobs[t].stage];
   }
@@ -231,7 +231,7 @@ void SlurmExecutor::poll() {
       if (task) {
         record.array_job_id = task->array_job_id;
         try {
-          write_slurm_record(tracked.job.job_dir, record);
+          write_array_job_id(record.submission, record.array_job_id);
         } catch (const std::exception&) {
         }
       }

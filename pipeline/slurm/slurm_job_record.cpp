@@ -11,7 +11,8 @@ namespace ppipe::pipeline {
 
 namespace {
 constexpr int kRecordFormat = 1;
-}
+constexpr const char* kArrayJobIdFile = "array-job-id";
+}  // namespace
 
 std::string SlurmJobRecord::label() const {
   if (array_job_id.empty()) return "task " + std::to_string(task) + " of " + script.string();
@@ -26,7 +27,6 @@ void write_slurm_record(const fs::path& job_dir, const SlurmJobRecord& record) {
                                 {"submission", record.submission.string()},
                                 {"script", record.script.string()},
                                 {"task", record.task},
-                                {"array_job_id", record.array_job_id},
                                 {"log", record.log.string()}}.dump(1));
 }
 
@@ -38,12 +38,19 @@ std::optional<SlurmJobRecord> read_slurm_record(const fs::path& job_dir) {
     record.submission = j.at("submission").get<std::string>();
     record.script = j.at("script").get<std::string>();
     record.task = j.at("task").get<int>();
-    record.array_job_id = j.at("array_job_id").get<std::string>();
     record.log = j.at("log").get<std::string>();
+    std::error_code ec;
+    if (fs::exists(record.submission / kArrayJobIdFile, ec)) {
+      record.array_job_id = store::read_file(record.submission / kArrayJobIdFile);
+    }
     return record;
   } catch (const std::exception&) {
     return std::nullopt;
   }
+}
+
+void write_array_job_id(const fs::path& submission, const std::string& id) {
+  store::write_file_atomic(submission / kArrayJobIdFile, id);
 }
 
 void remove_slurm_record(const fs::path& job_dir) {

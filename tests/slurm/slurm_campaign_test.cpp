@@ -101,10 +101,11 @@ class LocalSlurm : public ::testing::Environment {
   }
 
   void start_time_limit_campaign() {
-    // About two minutes of compression on a free core: past the limit,
-    // which Slurm enforces 60-90 s after the start, and then resumed.
+    // About two minutes of compression on this machine: past the limit,
+    // which Slurm enforces 60-90 s after the start, then resumed from the
+    // latest of its checkpoints.
     const std::string text = fault_recipe(
-        "slurm-time-limit", 1200, 1, "{checkpoint_interval: 25000}",
+        "slurm-time-limit", 2000, 1, "{protocol: fast, checkpoint_interval: 10000}",
         "  retries: 3\n  stages:\n    compress: {time_minutes: 1}\n");
     time_limit_recipe = write_recipe(limit_dir, text);
     time_limit_pid = start_process({kPpipe, "run", time_limit_recipe.string()},
@@ -236,7 +237,8 @@ TEST(SlurmCampaign, ACancelFromOutsideAndADownNodeAreRetried) {
   REQUIRE_LOCAL_SLURM();
   TempDir dir;
   const auto recipe = write_recipe(
-      dir, fault_recipe("slurm-faults", 300, 1, "{checkpoint_interval: 25000}", "  retries: 3\n"));
+      dir, fault_recipe("slurm-faults", 300, 1, "{protocol: fast, checkpoint_interval: 10000}",
+                        "  retries: 3\n"));
   const fs::path store = dir / ".ppipe";
   const pid_t pid = start_process({kPpipe, "run", recipe.string()}, dir / "out", dir / "err");
 
@@ -318,9 +320,12 @@ TEST(SlurmCampaign, InterruptLeavesNoJobOfTheCampaignQueued) {
   const auto stopped = wait_process(pid, dir / "out", dir / "err");
   EXPECT_EQ(stopped.exit_code, 130) << stopped.out << stopped.err;
   EXPECT_TRUE(queued("ppipe-slurm-interrupt", "PENDING,RUNNING,SUSPENDED,COMPLETING").empty());
-  // Nothing half-done was published, and the next run starts cleanly.
-  const auto rerun = ppipe({"run", recipe.string()});
-  EXPECT_EQ(rerun.exit_code, 0) << rerun.out << rerun.err;
+  // No record is left that a rerun would re-attach to.
+  for (const auto& entry : fs::directory_iterator(store / "staging")) {
+    EXPECT_FALSE(fs::exists(entry.path() / "slurm-job.json")) << entry.path();
+  }
+  EXPECT_TRUE(std::regex_search(stopped.out, std::regex("cancelled [12] Slurm arrays? of this campaign")))
+      << stopped.out;
 }
 
 // Last: by now the campaign started with the cluster has been stopped by

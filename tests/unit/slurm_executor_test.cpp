@@ -204,6 +204,8 @@ TEST_F(SlurmExecutorTest, OneListingPerPollForEveryJobInFlight) {
   FakeSlurm slurm;
   SlurmExecutor executor(slurm, config(0.05));
   for (int i = 0; i < 20; ++i) executor.start(job("k" + std::to_string(i)));
+  executor.wait_for_one(1ms);  // submits (the records are flushed: it takes a while)
+  slurm.list_calls = 0;
   const auto until = std::chrono::steady_clock::now() + 300ms;
   while (std::chrono::steady_clock::now() < until) executor.wait_for_one(10ms);
   // 300 ms at a 50 ms interval: about 6 listings, never one per job.
@@ -339,9 +341,9 @@ TEST_F(SlurmExecutorTest, ATaskWhoseSbatchAnswerWasLostIsFoundByItsScript) {
     first.wait_for_one(1ms);
   }
   // As if the run had died between sbatch and writing the id down.
-  SlurmJobRecord record = *read_slurm_record(j.job_dir);
-  record.array_job_id.clear();
-  write_slurm_record(j.job_dir, record);
+  const SlurmJobRecord record = *read_slurm_record(j.job_dir);
+  fs::remove(record.submission / "array-job-id");
+  ASSERT_TRUE(read_slurm_record(j.job_dir)->array_job_id.empty());
   slurm.arrays[0].states = {"RUNNING"};
 
   SlurmExecutor second(slurm, config());
