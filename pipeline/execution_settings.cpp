@@ -60,16 +60,14 @@ class ExecutionLoader {
           convert_value(value, spec, "execution.executor", file_).get<std::string>());
       settings.executor_location = at(value);
     }
-    for (const char* key : {"partition", "account", "qos"}) {
+    const std::pair<const char*, std::string*> names[] = {
+        {"partition", &slurm.partition}, {"account", &slurm.account}, {"qos", &slurm.qos}};
+    for (const auto& [key, target] : names) {
       const YAML::Node value = node[key];
       if (!value) continue;
-      const std::string text =
-          convert_value(value, {key, ParamType::String, ""}, std::string("execution.") + key,
-                        file_).get<std::string>();
-      check_slurm_name(text, key, at(value));
-      (key == std::string("partition") ? slurm.partition
-       : key == std::string("account") ? slurm.account
-                                       : slurm.qos) = text;
+      *target = convert_value(value, {key, ParamType::String, ""}, std::string("execution.") + key,
+                              file_).get<std::string>();
+      check_slurm_name(*target, key, at(value));
     }
     if (const YAML::Node list = node["sbatch_options"]) load_sbatch_options(list, slurm);
     slurm.max_jobs_in_flight = integer(node, "max_jobs_in_flight", 1, 1000000,

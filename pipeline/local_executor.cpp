@@ -13,6 +13,7 @@
 
 #include "pipeline/job_outcome.h"
 #include "pipeline/results_database.h"
+#include "pipeline/slurm/slurm_job_record.h"
 
 extern char** environ;
 
@@ -22,6 +23,16 @@ LocalExecutor::LocalExecutor(std::filesystem::path worker_binary, std::size_t sl
     : worker_binary_(std::move(worker_binary)), slots_(slots == 0 ? 1 : slots) {}
 
 LocalExecutor::~LocalExecutor() { cancel_all(); }
+
+bool LocalExecutor::adopt(const Job& job) {
+  if (std::filesystem::exists(job.job_dir / kSlurmRecordFile)) {
+    throw std::runtime_error(
+        "a Slurm job of an earlier run may still compute into " + job.job_dir.string() +
+        ": run with --executor slurm to take it over (or scancel it and remove " +
+        kSlurmRecordFile + ")");
+  }
+  return false;
+}
 
 void LocalExecutor::start(const Job& job) {
   const std::string job_dir = job.job_dir.string();

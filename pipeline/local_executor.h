@@ -26,6 +26,9 @@ class LocalExecutor final : public Executor {
   std::size_t capacity() const override { return slots_; }
   std::size_t running() const override { return running_.size(); }
   void start(const Job& job) override;
+  // Never takes a job over; refuses (throws) a folder that a Slurm job of
+  // an earlier run may still be computing into.
+  bool adopt(const Job& job) override;
   std::optional<JobOutcome> wait_for_one(std::chrono::milliseconds timeout) override;
   void cancel_all() override;
 

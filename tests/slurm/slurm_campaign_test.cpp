@@ -117,9 +117,11 @@ class LocalSlurm : public ::testing::Environment {
   // campaign's job too), and waited for by the last test.
   void start_time_limit_campaign() {
     if (time_limit_pid > 0) return;
-    // About two minutes of compression on this machine: past the limit,
-    // which Slurm enforces 60-90 s after the start, then resumed from the
-    // latest of its checkpoints.
+    // About two minutes of compression on a loaded 2-core machine: past
+    // the limit, which Slurm enforces 60-90 s after the start, then
+    // resumed from the latest of its checkpoints. On a machine that
+    // compresses N = 2000 in under 90 s the first attempt ends in time, and
+    // the test says there was no TIMEOUT: give it a larger N there.
     const std::string text = fault_recipe(
         "slurm-time-limit", 2000, 1, "{protocol: fast, checkpoint_interval: 10000}",
         "  retries: 3\n  stages:\n    compress: {time_minutes: 1}\n");

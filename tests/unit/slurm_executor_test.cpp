@@ -8,6 +8,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "pipeline/local_executor.h"
 #include "pipeline/orchestrator.h"
 #include "pipeline/slurm/slurm_executor.h"
 #include "pipeline/slurm/slurm_job_record.h"
@@ -396,6 +397,24 @@ TEST_F(SlurmExecutorTest, CancelAllCancelsExactlyTheArraysInFlight) {
   EXPECT_EQ(executor.running(), 0u);
   EXPECT_FALSE(read_slurm_record(a.job_dir));
   EXPECT_EQ(slurm.arrays[0].states[0], "RUNNING");
+}
+
+TEST_F(SlurmExecutorTest, TheLocalExecutorRefusesAFolderASlurmJobMayStillWriteInto) {
+  FakeSlurm slurm;
+  const Job j = job("k");
+  {
+    SlurmExecutor executor(slurm, config());
+    executor.start(j);
+    executor.wait_for_one(1ms);
+  }
+  LocalExecutor local("/bin/false", 1);
+  try {
+    local.adopt(j);
+    FAIL() << "a folder with a Slurm job record was taken for a local run";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("--executor slurm"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(local.adopt(job("other")));
 }
 
 // The orchestrator over fake stages, through the Slurm executor.
