@@ -217,12 +217,30 @@ bool wait_until(Predicate ready, std::chrono::seconds limit, pid_t alive = -1) {
   return false;
 }
 
-int sbatch_calls(const std::string& job_name) {
+// The campaign's sbatch calls, as the wrapper logged their arguments.
+std::vector<std::string> sbatch_log(const std::string& job_name) {
   std::ifstream in(cluster->dir / "sbatch.log");
   std::string line;
-  int calls = 0;
-  while (std::getline(in, line)) calls += line.find("--job-name=" + job_name + " ") != std::string::npos;
+  std::vector<std::string> calls;
+  while (std::getline(in, line)) {
+    if (line.find("--job-name=" + job_name + " ") != std::string::npos) calls.push_back(line);
+  }
   return calls;
+}
+
+int sbatch_calls(const std::string& job_name) {
+  return static_cast<int>(sbatch_log(job_name).size());
+}
+
+// The tasks of each call: --array=0-N is N + 1 tasks.
+std::vector<int> array_sizes(const std::string& job_name) {
+  std::vector<int> sizes;
+  const std::regex array(R"(--array=0-(\d+))");
+  for (const auto& call : sbatch_log(job_name)) {
+    std::smatch match;
+    if (std::regex_search(call, match, array)) sizes.push_back(std::stoi(match[1]) + 1);
+  }
+  return sizes;
 }
 
 // Results that do not depend on timing (wall seconds, speeds) are equal.
@@ -299,10 +317,20 @@ TEST(SlurmCampaign, GivesTheLocalResultsThroughJobArrays) {
   EXPECT_GT(expected.size(), 1000u);
   EXPECT_EQ(deterministic_results(slurm_dir / ".ppipe"), expected);
 
-  // One array per wave of ready stages, not one job per stage.
-  const int calls = sbatch_calls("ppipe-slurm-quickstart");
-  EXPECT_GE(calls, 1);
-  EXPECT_LE(calls * 2, stages) << calls << " sbatch calls for " << stages << " stages";
+  // Stages that became ready together went out together: every stage in
+  // exactly one array, fewer sbatch calls than stages, and arrays of more
+  // than one task (the two scenes' stages, when they finish in one poll).
+  const std::vector<int> sizes = array_sizes("ppipe-slurm-quickstart");
+  int tasks = 0, largest = 0;
+  for (int size : sizes) {
+    tasks += size;
+    largest = std::max(largest, size);
+  }
+  EXPECT_EQ(tasks, stages);
+  EXPECT_LT(static_cast<int>(sizes.size()), stages);
+  EXPECT_GE(largest, 2);
+  std::printf("%zu sbatch calls for %d stages, the largest array %d tasks\n", sizes.size(), stages,
+              largest);
   EXPECT_NE(slurm.out.find("submitted Slurm array"), std::string::npos) << slurm.out;
   // Each job script is kept in the staging folder.
   EXPECT_TRUE(fs::exists(slurm_dir / ".ppipe" / "staging" / "slurm" / "ppipe-slurm-quickstart"));
