@@ -23,6 +23,9 @@ std::string refusal(const std::string& tool, const CommandResult& result,
   const auto newline = message.find('\n');
   if (newline != std::string::npos) message = message.substr(0, newline);
   if (message.empty()) message = fmt::format("exit code {}", result.exit_code);
+  // The tools name themselves ("sbatch: error: ..."), as does a failed
+  // start ("cannot start sbatch"); once is enough.
+  if (message.find(tool) != std::string::npos) return message;
   return tool + ": " + message;
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 
 #include "tests/scenario/scenario_support.h"
@@ -139,6 +140,18 @@ TEST(BadInput, DamagedDatabaseSaysDeletingItRebuildsIt) {
   // The way out works.
   fs::remove(database);
   EXPECT_EQ(ppipe({"run", recipe.string()}).exit_code, 0);
+}
+
+TEST(BadInput, SlurmThatDoesNotAnswerIsRefusedBeforeAnythingIsWritten) {
+  TempDir dir;
+  const auto recipe = write_recipe(dir, small_recipe(1, 50) + "execution: {executor: slurm}\n");
+  const std::string path = std::getenv("PATH");
+  ::setenv("PATH", (dir / "no-slurm-here").c_str(), 1);
+  const auto result = ppipe({"run", recipe.string()});
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("--executor slurm: cannot start sbatch"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(dir / ".ppipe"));
 }
 
 }  // namespace
