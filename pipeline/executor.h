@@ -17,6 +17,7 @@ struct Job {
   std::string stage;
   std::filesystem::path job_dir;  // staging/<key>: job.json in, out/ and failure.json back
   std::string description;        // for the status line
+  int cores = 1;                  // its MPI ranks: slots of a local executor's budget
 };
 
 // Lost: the job did not get to finish for a reason outside the stage (a
@@ -38,9 +39,13 @@ struct JobOutcome {
 class Executor {
  public:
   virtual ~Executor() = default;
-  // How many jobs may run at once.
+  // How many slots there are, and how many the running jobs take.
   virtual std::size_t capacity() const = 0;
   virtual std::size_t running() const = 0;
+  // The slots `job` takes: one, unless the executor counts cores (a
+  // K-rank stage on this machine takes K). A job larger than the capacity
+  // runs alone.
+  virtual std::size_t slots_for(const Job& /*job*/) const { return 1; }
   virtual void start(const Job& job) = 0;
   // Takes over the job an earlier, killed run left computing `job.key`
   // (queued, running, or finished since) instead of starting it again;

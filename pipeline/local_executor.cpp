@@ -24,6 +24,12 @@ LocalExecutor::LocalExecutor(std::filesystem::path worker_binary, std::size_t sl
 
 LocalExecutor::~LocalExecutor() { cancel_all(); }
 
+std::size_t LocalExecutor::running() const {
+  std::size_t slots = 0;
+  for (const auto& [pid, job] : running_) slots += slots_for(job.job);
+  return slots;
+}
+
 bool LocalExecutor::adopt(const Job& job) {
   if (std::filesystem::exists(job.job_dir / kSlurmRecordFile)) {
     throw std::runtime_error(

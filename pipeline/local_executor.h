@@ -1,4 +1,5 @@
-// Runs each job as a child process on this machine, up to N at once:
+// Runs each job as a child process on this machine, N slots at once (a
+// job with K MPI ranks takes K of them):
 //   <launcher...> <worker binary> worker <job dir> --parent-pid <pid>
 // started with an argument vector (posix_spawn, never a shell), in its own
 // process group, with stdout and stderr in <job dir>/worker.log. The
@@ -24,7 +25,11 @@ class LocalExecutor final : public Executor {
   ~LocalExecutor() override;
 
   std::size_t capacity() const override { return slots_; }
-  std::size_t running() const override { return running_.size(); }
+  // Slots in use: a job with K MPI ranks runs K processes, and takes K.
+  std::size_t running() const override;
+  std::size_t slots_for(const Job& job) const override {
+    return job.cores > 1 ? static_cast<std::size_t>(job.cores) : 1;
+  }
   void start(const Job& job) override;
   // Never takes a job over; refuses (throws) a folder that a Slurm job of
   // an earlier run may still be computing into.

@@ -74,6 +74,19 @@ std::string Orchestrator::describe(const PlanNode& node) const {
   return text;
 }
 
+Job Orchestrator::job_for(const PlanNode& node) const {
+  Job job{node.key, node.stage, store_.staging_dir(node.key), describe(node)};
+  // A stage that runs MPI names the parameter that holds its ranks.
+  if (const stages::Stage* stage = registry_.find(node.stage)) {
+    const stages::StageSpec& spec = stage->spec();
+    if (!spec.cost.ranks_param.empty() && node.params.contains(spec.section)) {
+      const json& ranks = node.params[spec.section].value(spec.cost.ranks_param, json());
+      if (ranks.is_number_integer()) job.cores = std::max(1, ranks.get<int>());
+    }
+  }
+  return job;
+}
+
 void Orchestrator::make_ready(std::size_t n, Schedule& schedule) {
   PlanNode& node = plan_.nodes[n];
   if (node.group) {
@@ -107,7 +120,7 @@ void Orchestrator::make_ready(std::size_t n, Schedule& schedule) {
 
 void Orchestrator::start_job(std::size_t n, Schedule& schedule) {
   const PlanNode& node = plan_.nodes[n];
-  const Job job{node.key, node.stage, store_.staging_dir(node.key), describe(node)};
+  const Job job = job_for(node);
   if (executor_.adopt(job)) {
     // An earlier run's job still computes this key (or finished since):
     // its folder is left as it is, and nothing is submitted twice.
@@ -337,8 +350,12 @@ RunSummary Orchestrator::run(const RunOptions& options) {
            (!schedule.ready.empty() || !blocked.empty())) {
       const bool from_blocked = schedule.ready.empty();
       const std::size_t n = from_blocked ? blocked.front() : schedule.ready.front();
-      (from_blocked ? blocked : schedule.ready).pop_front();
       const PlanNode& node = plan_.nodes[n];
+      // A job takes its slots, or waits for them; one larger than the
+      // whole capacity runs alone rather than never.
+      const std::size_t slots = executor_.slots_for(job_for(node));
+      if (executor_.running() > 0 && executor_.running() + slots > executor_.capacity()) break;
+      (from_blocked ? blocked : schedule.ready).pop_front();
       store::FileLock lock = store::FileLock::try_acquire(store_.lock_file(node.key));
       if (!lock.locked()) {
         blocked.push_back(n);

@@ -51,6 +51,7 @@ class Orchestrator {
  private:
   struct Schedule;
   std::string describe(const PlanNode& node) const;
+  Job job_for(const PlanNode& node) const;
   void start_job(std::size_t node, Schedule& schedule);
   void finish_job(const JobOutcome& outcome, Schedule& schedule, RunSummary& summary,
                   const RunOptions& options);

@@ -417,6 +417,26 @@ TEST_F(SlurmExecutorTest, TheLocalExecutorRefusesAFolderASlurmJobMayStillWriteIn
   EXPECT_FALSE(local.adopt(job("other")));
 }
 
+TEST_F(SlurmExecutorTest, ALocalJobWithKRanksTakesKSlots) {
+  const fs::path worker = dir_ / "sleeping-worker";
+  store::write_file_atomic(worker, "#!/bin/sh\nsleep 2\n");
+  fs::permissions(worker, fs::perms::owner_all);
+  LocalExecutor local(worker, 4);
+  Job four = job("four");
+  four.cores = 4;
+  EXPECT_EQ(local.slots_for(four), 4u);
+  EXPECT_EQ(local.slots_for(job("one")), 1u);
+  local.start(four);
+  local.start(job("one"));
+  EXPECT_EQ(local.running(), 5u);
+  local.cancel_all();
+  EXPECT_EQ(local.running(), 0u);
+  // Slurm counts jobs in flight, whatever their cores (it is asked for them).
+  FakeSlurm slurm;
+  SlurmExecutor executor(slurm, config());
+  EXPECT_EQ(executor.slots_for(four), 1u);
+}
+
 // The orchestrator over fake stages, through the Slurm executor.
 class SlurmCampaignTest : public SlurmExecutorTest {
  protected:
