@@ -52,6 +52,7 @@ struct Orchestrator::Schedule {
   std::set<std::string> failed_keys;  // inputs that failed or were skipped, for group nodes
   std::map<std::size_t, std::vector<bool>> member_ok;  // group node -> which members are usable
   std::size_t skipped_groups = 0;
+  std::map<std::size_t, int> retried;  // node -> times run again after a lost job
   std::shared_ptr<spdlog::logger> log;
 };
 
@@ -71,6 +72,19 @@ std::string Orchestrator::describe(const PlanNode& node) const {
                                  plan_.scenes[first].label);
   if (node.scenes.size() > 1) text += fmt::format(" +{} scenes", node.scenes.size() - 1);
   return text;
+}
+
+Job Orchestrator::job_for(const PlanNode& node) const {
+  Job job{node.key, node.stage, store_.staging_dir(node.key), describe(node)};
+  // A stage that runs MPI names the parameter that holds its ranks.
+  if (const stages::Stage* stage = registry_.find(node.stage)) {
+    const stages::StageSpec& spec = stage->spec();
+    if (!spec.cost.ranks_param.empty() && node.params.contains(spec.section)) {
+      const json& ranks = node.params[spec.section].value(spec.cost.ranks_param, json());
+      if (ranks.is_number_integer()) job.cores = std::max(1, ranks.get<int>());
+    }
+  }
+  return job;
 }
 
 void Orchestrator::make_ready(std::size_t n, Schedule& schedule) {
@@ -106,6 +120,15 @@ void Orchestrator::make_ready(std::size_t n, Schedule& schedule) {
 
 void Orchestrator::start_job(std::size_t n, Schedule& schedule) {
   const PlanNode& node = plan_.nodes[n];
+  const Job job = job_for(node);
+  if (executor_.adopt(job)) {
+    // An earlier run's job still computes this key (or finished since):
+    // its folder is left as it is, and nothing is submitted twice.
+    schedule.state[n] = NodeState::Running;
+    schedule.last_started_key = node.key;
+    schedule.log->info("re-attached to {} key {}", describe(node), node.key);
+    return;
+  }
   const fs::path out = store_.prepare_output(node.key);
   json inputs = json::object();
   json members = json::array();
@@ -145,7 +168,7 @@ void Orchestrator::start_job(std::size_t n, Schedule& schedule) {
   fs::remove(store_.staging_dir(node.key) / "failure.json", ec);
   fs::remove(store_.staging_dir(node.key) / "progress.txt", ec);
   fs::remove(store_.staging_dir(node.key) / "usage.json", ec);
-  executor_.start({node.key, node.stage, store_.staging_dir(node.key), describe(node)});
+  executor_.start(job);
   schedule.state[n] = NodeState::Running;
   schedule.last_started_key = node.key;
   schedule.log->info("start {} key {}", describe(node), node.key);
@@ -183,6 +206,25 @@ void Orchestrator::finish_job(const JobOutcome& outcome, Schedule& schedule, Run
 
   JobStatus status = outcome.status;
   std::string message = outcome.message;
+  if (status == JobStatus::Lost) {
+    int& retried = schedule.retried[n];
+    if (retried < options.retries) {
+      // Checkpoints stay in staging/<key>/checkpoints: a LAMMPS stage
+      // continues where the lost attempt stopped.
+      ++retried;
+      --schedule.finished;
+      const std::string line = fmt::format("{}; running it again (retry {} of {})", message,
+                                           retried, options.retries);
+      schedule.log->warn("lost {}: {}", description, line);
+      printer_.info(fmt::format("lost {}: {}", description, line));
+      schedule.running.erase(it);  // releases the lock; start_job takes it again
+      schedule.state[n] = NodeState::Ready;
+      schedule.ready.push_front(n);
+      return;
+    }
+    status = JobStatus::Failed;
+    message = fmt::format("{} (after {} retr{})", message, retried, retried == 1 ? "y" : "ies");
+  }
   json result;
   if (status == JobStatus::Succeeded) {
     try {
@@ -308,8 +350,12 @@ RunSummary Orchestrator::run(const RunOptions& options) {
            (!schedule.ready.empty() || !blocked.empty())) {
       const bool from_blocked = schedule.ready.empty();
       const std::size_t n = from_blocked ? blocked.front() : schedule.ready.front();
-      (from_blocked ? blocked : schedule.ready).pop_front();
       const PlanNode& node = plan_.nodes[n];
+      // A job takes its slots, or waits for them; one larger than the
+      // whole capacity runs alone rather than never.
+      const std::size_t slots = executor_.slots_for(job_for(node));
+      if (executor_.running() > 0 && executor_.running() + slots > executor_.capacity()) break;
+      (from_blocked ? blocked : schedule.ready).pop_front();
       store::FileLock lock = store::FileLock::try_acquire(store_.lock_file(node.key));
       if (!lock.locked()) {
         blocked.push_back(n);
