@@ -29,6 +29,9 @@ add_library(ppipe_pipeline STATIC
 # Subcommands, one file each.
 file(GLOB PPIPE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 target_sources(ppipe_pipeline PRIVATE ${PPIPE_CLI_SOURCES})
+# The report: figures from the database and the stored artifacts (docs/report.md).
+file(GLOB PPIPE_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
+target_sources(ppipe_pipeline PRIVATE ${PPIPE_REPORT_SOURCES})
 target_include_directories(ppipe_pipeline PUBLIC ${PPIPE_ROOT})
 target_link_libraries(ppipe_pipeline PUBLIC ppipe_stages ppipe_store ppipe_physics
   ${PPIPE_YAML_TARGET} SQLite::SQLite3 spdlog::spdlog fmt::fmt CLI11::CLI11

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   ppipe::cli::add_export_command(app, exit_code);
   ppipe::cli::add_gc_command(app, exit_code);
   ppipe::cli::add_lmpm_command(app, exit_code);
+  ppipe::cli::add_report_command(app, exit_code);
   ppipe::cli::add_schema_command(app, exit_code);
   ppipe::cli::add_worker_command(app, exit_code);
   try {

@@ -1,5 +1,6 @@
 #include "pipeline/sqlite_connection.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace ppipe::pipeline {
@@ -86,6 +87,29 @@ SqliteConnection::SqliteConnection(const std::filesystem::path& file, bool read_
   }
   // Concurrent campaigns on one store take turns at the write lock.
   sqlite3_busy_timeout(db_, 60000);
+}
+
+SqliteConnection::SqliteConnection(const std::filesystem::path& file, Immutable) {
+  // A URI names the file: its characters that a URI gives a meaning to are
+  // escaped (RFC 3986), the rest pass as they are.
+  std::string uri = "file:";
+  for (const unsigned char c : file.string()) {
+    if (c == '%' || c == '?' || c == '#' || c < 0x20 || c >= 0x7f) {
+      char escaped[4];
+      std::snprintf(escaped, sizeof escaped, "%%%02X", c);
+      uri += escaped;
+    } else {
+      uri += static_cast<char>(c);
+    }
+  }
+  uri += "?immutable=1";
+  if (sqlite3_open_v2(uri.c_str(), &db_, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX,
+                      nullptr) != SQLITE_OK) {
+    const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw std::runtime_error("cannot open database " + file.string() + ": " + message);
+  }
 }
 
 SqliteConnection::~SqliteConnection() { sqlite3_close(db_); }

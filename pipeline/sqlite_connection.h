@@ -42,6 +42,12 @@ class SqliteConnection {
  public:
   // read_only opens with SQLITE_OPEN_READONLY: no statement can write.
   SqliteConnection(const std::filesystem::path& file, bool read_only);
+  // Read-only, and touching no file at all: SQLite's `immutable=1`, which
+  // creates no -wal or -shm file beside the database (a plain read-only
+  // connection to a WAL database leaves both behind). Only for a database
+  // no one writes while it is open: SQLite takes no lock.
+  struct Immutable {};
+  SqliteConnection(const std::filesystem::path& file, Immutable);
   ~SqliteConnection();
   SqliteConnection(const SqliteConnection&) = delete;
   SqliteConnection& operator=(const SqliteConnection&) = delete;

@@ -77,6 +77,10 @@ ContentStore::ContentStore(fs::path root) : root_(std::move(root)) {
   }
 }
 
+fs::path ContentStore::object_dir(const fs::path& root, const std::string& key) {
+  return object_dir_in(root, key);
+}
+
 fs::path ContentStore::object_dir(const std::string& key) const {
   return object_dir_in(root_, key);
 }

@@ -42,6 +42,9 @@ class ContentStore {
 
   const std::filesystem::path& root() const { return root_; }
   std::filesystem::path object_dir(const std::string& key) const;
+  // The same, for a store that is only read (constructing one creates it).
+  static std::filesystem::path object_dir(const std::filesystem::path& root,
+                                          const std::string& key);
   std::filesystem::path staging_dir(const std::string& key) const;
   std::filesystem::path lock_file(const std::string& key) const;
   std::filesystem::path store_lock_file() const { return store_lock_file(root_); }

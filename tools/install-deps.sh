@@ -10,7 +10,12 @@ packages=(
   voro++-dev libhdf5-dev libyaml-cpp-dev libsqlite3-dev sqlite3
   libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libcli11-dev
   nlohmann-json3-dev libxxhash-dev libeigen3-dev
+  gnuplot-nox fonts-dejavu-core chromium libxml2-dev
 )
+# ppipe report (docs/report.md): gnuplot-nox draws the figures (its
+# pngcairo and svg terminals need no X server), in DejaVu Sans; the tests
+# parse the SVGs with libxml2 and load the page in headless Chromium.
+
 # The fuzz target of the recipe reader needs clang and its libFuzzer
 # (tools/bench/fuzz_recipe.sh); the rest of the project builds with gcc.
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libfuzzer-14-dev); fi

@@ -24,6 +24,7 @@ void add_export_command(CLI::App& app, int& exit_code);
 void add_gc_command(CLI::App& app, int& exit_code);
 void add_worker_command(CLI::App& app, int& exit_code);
 void add_schema_command(CLI::App& app, int& exit_code);
+void add_report_command(CLI::App& app, int& exit_code);
 
 // Runs `body`, turning the project's exceptions into one line on stderr and
 // the matching exit code.

@@ -1,0 +1,97 @@
+// `ppipe report RECIPE_OR_STORE [--campaign NAME] [--scene ID ...] -o DIR`:
+// the thesis's figures of a campaign as PNG and SVG with one HTML page
+// (docs/report.md). Reads the database and the stored artifacts; runs no
+// stage and writes nothing into the store.
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "pipeline/cli/absolute_paths.h"
+#include "pipeline/cli/commands.h"
+#include "pipeline/recipe.h"
+#include "pipeline/report/plot_program.h"
+#include "pipeline/report/report_figures.h"
+#include "pipeline/report/report_source.h"
+#include "pipeline/report/report_writer.h"
+#include "pipeline/workspace.h"
+
+namespace fs = std::filesystem;
+
+namespace ppipe::cli {
+
+namespace {
+
+struct ReportArguments {
+  std::string recipe_or_store;
+  std::string campaign;
+  std::string store;
+  std::vector<std::int64_t> scenes;
+  std::string output;
+};
+
+bool inside(const fs::path& path, const fs::path& folder) {
+  const fs::path a = fs::weakly_canonical(path), b = fs::weakly_canonical(folder);
+  auto ai = a.begin();
+  for (auto bi = b.begin(); bi != b.end(); ++bi, ++ai) {
+    if (ai == a.end() || *ai != *bi) return false;
+  }
+  return true;
+}
+
+int report(const ReportArguments& args) {
+  const fs::path given = args.recipe_or_store;
+  fs::path store_dir;
+  std::string campaign = args.campaign;
+  if (fs::is_directory(given)) {
+    store_dir = given;
+  } else if (fs::exists(given)) {
+    // A recipe: its campaign, in the store it runs in.
+    const auto recipe = pipeline::load_recipe(given, stages::default_registry());
+    store_dir = pipeline::store_dir_for(given, args.store);
+    if (campaign.empty()) campaign = recipe.campaign;
+  } else {
+    throw std::invalid_argument("no recipe or store at " + given.string());
+  }
+  if (inside(args.output, store_dir)) {
+    throw std::invalid_argument("the report folder " + args.output +
+                                " is inside the store; choose a folder outside it");
+  }
+  if (fs::exists(args.output) && !fs::is_directory(args.output)) {
+    throw std::invalid_argument(args.output + " exists and is not a folder");
+  }
+  report::ReportSource source(store_dir, campaign);
+  const auto figures = report::report_figures(source, args.scenes);
+  report::GnuplotProgram gnuplot;
+  const auto summary = report::write_report(
+      figures, source.components().size(),
+      fmt::format("ppipe report: campaign {} ({})", source.campaign(), store_dir.string()),
+      args.output, gnuplot);
+  std::printf("ppipe report: %zu figures drawn, %zu not computed: %s\n", summary.drawn,
+              summary.not_computed, (fs::path(args.output) / "index.html").c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ReportArguments>();
+  CLI::App* command = app.add_subcommand(
+      "report", "The thesis's figures of a campaign as PNG, SVG and one HTML page (runs nothing)");
+  command->add_option("recipe_or_store", args->recipe_or_store, "a recipe (YAML) or a store folder")
+      ->required();
+  command->add_option("--campaign", args->campaign,
+                      "the campaign (default: the recipe's, or the store's only one)");
+  command->add_option("--store", args->store, "with a recipe: its store (default: .ppipe/ beside it)");
+  command->add_option("--scene", args->scenes,
+                      "scene ids whose own figures to draw (default: the campaign's first)");
+  command->add_option("-o,--output", args->output, "the folder to write (created if missing)")
+      ->required();
+  command->callback([args, &exit_code] {
+    make_absolute(args->recipe_or_store);
+    make_absolute(args->store);
+    make_absolute(args->output);
+    exit_code = guarded("report", [&] { return report(*args); });
+  });
+}
+
+}  // namespace ppipe::cli

@@ -1,0 +1,32 @@
+// The figures of a report, family by family (one file each). Each returns
+// its figures for the scene or the campaign, or, when the data were not
+// computed, a figure that says which output to add.
+#pragma once
+
+#include <vector>
+
+#include "pipeline/report/figure.h"
+
+namespace ppipe::report {
+
+// run_figures.cpp: the LAMMPS stages' time series and final contacts
+// (run.h5): Figs. 4.2, 4.3 / A.5, 4.5-4.6, A.3.
+std::vector<Figure> run_figures(ReportSource& source, const SceneInfo& scene);
+// sample_figures.cpp: the sampled diameters (sample.h5), Fig. 4.1.
+std::vector<Figure> sample_figures(ReportSource& source, const SceneInfo& scene);
+// contact_figures.cpp: coordination matrix and contact numbers, Figs. 4.8, 4.7a.
+std::vector<Figure> contact_figures(ReportSource& source, const SceneInfo& scene);
+// structure_figures.cpp: local packing fraction and content uniformity,
+// Figs. 4.16-4.17, C.1-C.9.
+std::vector<Figure> structure_figures(ReportSource& source, const SceneInfo& scene);
+// master_curve_figures.cpp: e_i and s_e,i against A_i^(2), A_i^(3), Figs. 4.10-4.11.
+std::vector<Figure> master_curve_figures(ReportSource& source,
+                                         const std::vector<const SceneInfo*>& scenes);
+// sweep_figures.cpp: ensemble means with their intervals against each swept parameter.
+std::vector<Figure> sweep_figures(ReportSource& source);
+// variability_figures.cpp: sigma_phi against N, Figs. 4.13-4.15, C.10-C.12.
+std::vector<Figure> variability_figures(ReportSource& source);
+// lmpm_fit_figures.cpp: simulations against the LMPM, Fig. 4.12.
+std::vector<Figure> lmpm_fit_figures(ReportSource& source);
+
+}  // namespace ppipe::report

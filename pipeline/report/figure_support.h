@@ -1,0 +1,44 @@
+// Small pieces the figure families share: a table built from columns of
+// numbers, a scene's section title, the gnuplot clauses that draw one
+// series per component.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pipeline/report/figure.h"
+
+namespace ppipe::report {
+
+// A table of numeric columns of equal length.
+Table numeric_table(const std::vector<std::string>& names,
+                    const std::vector<std::vector<double>>& columns);
+
+// "Scene 3: placement.phi0=0.05, rep 1".
+std::string scene_group(const SceneInfo& scene);
+// "scene 3 (placement.phi0=0.05, rep 1)".
+std::string scene_shows(const SceneInfo& scene);
+
+// `plot` clauses, one per component k present in the table's column
+// `component_column`, drawing y against x with line type k + 1, titled with
+// the component's name: "DATA using X:(column('component')==0 ? Y : NaN)
+// with STYLE lt 1 title 'API', ...". `x` and `y` are gnuplot expressions.
+std::string per_component_clauses(const std::vector<std::string>& components, const std::string& x,
+                                  const std::string& y, const std::string& style,
+                                  const std::string& component_column = "component");
+
+// gnuplot's tics for the components: ("API" 0, "filler" 1).
+std::string component_tics(const std::vector<std::string>& components);
+
+// gnuplot `column('name')`.
+std::string col(const std::string& name);
+
+// Largest and smallest value of a numeric column (NaN if none).
+double column_max(const Table& table, const std::string& column);
+double column_min_positive(const Table& table, const std::string& column);
+
+// Numeric value of a cell (NaN for NULL or text).
+double number(const pipeline::SqlValue& value);
+int column_index(const Table& table, const std::string& column);
+
+}  // namespace ppipe::report

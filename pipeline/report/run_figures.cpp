@@ -1,0 +1,240 @@
+// Figures from the run.h5 of the LAMMPS stages (stages/lammps/run_artifact.h):
+// the time series written at every check and the final contact list.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "pipeline/report/figure_families.h"
+#include "pipeline/report/figure_support.h"
+#include "pipeline/report/plot_style.h"
+#include "store/hdf5_artifact.h"
+
+namespace fs = std::filesystem;
+
+namespace ppipe::report {
+
+namespace {
+
+constexpr const char* kRunFile = "run.h5";
+
+std::string artifact_text(ReportSource& source, std::int64_t scene, const std::string& stage,
+                          const std::string& datasets) {
+  return fmt::format("objects/{0:.2}/{0}/run.h5 ({1}; the object of stage {2}: SELECT key FROM "
+                     "scene_stages WHERE scene_id = {3} AND stage = '{2}')",
+                     source.object_key(scene, stage), datasets, stage, scene);
+}
+
+Table time_series(const fs::path& file, const std::vector<std::string>& columns) {
+  const store::Hdf5Reader reader(file);
+  std::vector<std::vector<double>> values;
+  for (const auto& c : columns) values.push_back(reader.read_doubles("timeseries/" + c));
+  return numeric_table(columns, values);
+}
+
+// Fig. 4.2: phi, Z and Z_nr against step, Z = 6 marked.
+Figure compression_coordination(ReportSource& source, const SceneInfo& scene, const fs::path& run) {
+  Figure f;
+  f.name = fmt::format("scene-{}-compression-phi-z", scene.id);
+  f.group = scene_group(scene);
+  f.title = "Packing fraction and coordination during compression";
+  f.thesis_figures = "Fig. 4.2";
+  f.description =
+      "Packing fraction phi (left axis), mean coordination number Z = 2M/N and non-rattler "
+      "coordination number Z_nr (right axis) at every check of the compression; the dashed "
+      "grey line is the isostatic Z = 6.";
+  f.shows = scene_shows(scene);
+  f.artifact_source = artifact_text(source, scene.id, "compress",
+                                    "timeseries/step, packing_fraction, mean_coordination, "
+                                    "nonrattler_coordination");
+  f.data = time_series(run, {"step", "packing_fraction", "mean_coordination",
+                             "nonrattler_coordination"});
+  f.plot = fmt::format(
+      "set xlabel 'step (10^3 steps)'\n"
+      "set ylabel 'packing fraction {{/Symbol f}}'\n"
+      "set y2label 'coordination number'\n"
+      "set ytics nomirror\nset y2tics\nset y2range [0:*]\nset yrange [0:*]\n"
+      "set key bottom right\n"
+      "plot DATA using ({0}/1e3):{1} with lines ls 101 title '{{/Symbol f}} (left axis)', \\\n"
+      "  DATA using ({0}/1e3):{2} axes x1y2 with lines ls 103 title 'Z_{{nr}} (right axis)', \\\n"
+      "  DATA using ({0}/1e3):{3} axes x1y2 with lines ls 102 title 'Z (right axis)', \\\n"
+      "  6 axes x1y2 with lines ls 104 title 'Z = 6 (isostatic)'\n",
+      col("step"), col("packing_fraction"), col("nonrattler_coordination"),
+      col("mean_coordination"));
+  return f;
+}
+
+// Figs. 4.3 and A.5: C and PR against step on a log scale, with tolerances.
+Figure compression_exit_criteria(ReportSource& source, const SceneInfo& scene, const fs::path& run) {
+  Figure f;
+  f.name = fmt::format("scene-{}-compression-exit-criteria", scene.id);
+  f.group = scene_group(scene);
+  f.title = "Exit criteria during compression";
+  f.thesis_figures = "Figs. 4.3 and A.5";
+  f.description =
+      "Cundall parameter C (Eq. 3.2) and kinetic pressure ratio PR (Eq. 3.3) at every check, "
+      "log scale; the horizontal lines are their tolerances (the run may end once both are below).";
+  f.shows = scene_shows(scene);
+  f.artifact_source = artifact_text(source, scene.id, "compress", "timeseries/step, cundall, pressure_ratio");
+  f.data = time_series(run, {"step", "cundall", "pressure_ratio"});
+  f.reference_sql = fmt::format(
+      "SELECT criterion, value, tolerance, satisfied, ended_stage FROM compress_exit_criteria "
+      "WHERE scene_id = {} ORDER BY criterion",
+      scene.id);
+  const Table criteria = source.query(f.reference_sql);
+  std::string references;
+  for (const auto& row : criteria.rows) {
+    const std::string criterion = cli::value_text(row[0]);
+    const double tolerance = number(row[2]);
+    if (!std::isfinite(tolerance)) continue;
+    if (criterion == "cundall") {
+      references += fmt::format(", \\\n  {} with lines ls 105 dt (3,3) lw 1.5 title 'C tolerance {:g}'",
+                                tolerance, tolerance);
+    } else if (criterion == "pressure_ratio") {
+      references += fmt::format(", \\\n  {} with lines ls 106 dt (3,3) lw 1.5 title 'PR tolerance {:g}'",
+                                tolerance, tolerance);
+    }
+  }
+  f.plot = fmt::format(
+      "set xlabel 'step (10^3 steps)'\n"
+      "set ylabel 'criterion value'\n"
+      "set logscale y\nset format y '10^{{%L}}'\n"
+      "set key top right\n"
+      "plot DATA using ({0}/1e3):({1} > 0 ? {1} : NaN) with linespoints ls 105 title 'Cundall parameter C', \\\n"
+      "  DATA using ({0}/1e3):({2} > 0 ? {2} : NaN) with linespoints ls 106 title 'pressure ratio PR'{3}\n",
+      col("step"), col("cundall"), col("pressure_ratio"), references);
+  return f;
+}
+
+// Figs. 4.5 and 4.6 (partly): Z and the shares of particles without contact
+// and with fewer than 4 contacts during adhesion, log step scale.
+Figure adhesion_development(ReportSource& source, const SceneInfo& scene, const fs::path& run) {
+  Figure f;
+  f.name = fmt::format("scene-{}-adhesion-contacts", scene.id);
+  f.group = scene_group(scene);
+  f.title = "Contacts during adhesion";
+  f.thesis_figures = "Figs. 4.5 and 4.6";
+  f.description =
+      "During the adhesion stage: the mean coordination number Z (left) and, as shares of all "
+      "particles (right), those without a contact (N_{Z=0}/N), the rattlers with fewer than 4 "
+      "contacts (N_{Z<4}/N) and the non-rattlers (N_{Z>=4}/N); steps on a log scale. The run "
+      "records these shares, not every contact-number class of Fig. 4.5.";
+  f.shows = scene_shows(scene);
+  f.artifact_source = artifact_text(source, scene.id, "adhere",
+                                    "timeseries/step, mean_coordination, zero_contact_fraction, "
+                                    "rattler_fraction");
+  f.data = time_series(run, {"step", "mean_coordination", "zero_contact_fraction", "rattler_fraction"});
+  f.width_px = 1100;
+  f.height_px = 480;
+  f.plot = fmt::format(
+      "set multiplot layout 1,2\n"
+      "set logscale x\nset xlabel 'step'\nset format x '10^{{%L}}'\n"
+      "set ylabel 'mean coordination number Z'\nset key bottom right\n"
+      "plot DATA using ({0} > 0 ? {0} : NaN):{1} with linespoints ls 102 title 'Z'\n"
+      "set ylabel 'share of particles'\nset yrange [0:1]\nset key center right\n"
+      "plot DATA using ({0} > 0 ? {0} : NaN):{2} with linespoints ls 115 title 'N_{{Z=0}}/N', \\\n"
+      "  DATA using ({0} > 0 ? {0} : NaN):{3} with linespoints ls 116 title 'N_{{Z<4}}/N', \\\n"
+      "  DATA using ({0} > 0 ? {0} : NaN):(1 - {3}) with linespoints ls 117 title 'N_{{Z{{/Symbol \\263}}4}}/N'\n"
+      "unset multiplot\n",
+      col("step"), col("mean_coordination"), col("zero_contact_fraction"), col("rattler_fraction"));
+  return f;
+}
+
+// Fig. A.3 (A.4 after adhesion), left: histogram of the relative overlaps
+// delta / min(r_i, r_j) of the final contacts, on log-spaced bins, with
+// the largest marked.
+Figure relative_overlaps(ReportSource& source, const SceneInfo& scene, const std::string& stage,
+                         const fs::path& run) {
+  const store::Hdf5Reader reader(run);
+  const auto overlap = reader.read_doubles("contacts/overlap");
+  const auto pairs = reader.read_ints("contacts/pairs");
+  const auto diameters = reader.read_doubles("particles/diameters");
+  std::vector<double> relative;
+  for (std::size_t m = 0; m < overlap.size(); ++m) {
+    const double smaller_radius = 0.5 * std::min(diameters.at(pairs.at(2 * m)), diameters.at(pairs.at(2 * m + 1)));
+    if (overlap[m] > 0 && smaller_radius > 0) relative.push_back(overlap[m] / smaller_radius);
+  }
+  Figure f;
+  f.name = fmt::format("scene-{}-relative-overlaps", scene.id);
+  f.group = scene_group(scene);
+  f.title = "Relative overlaps of the final contacts (" + stage + ")";
+  f.thesis_figures = stage == "adhere" ? "Fig. A.4 (left)" : "Fig. A.3 (left)";
+  f.shows = scene_shows(scene);
+  f.artifact_source = artifact_text(source, scene.id, stage,
+                                    "contacts/overlap, contacts/pairs, particles/diameters");
+  if (relative.empty()) {
+    f.description = "The packing has no overlapping contact.";
+    f.missing_output = stage + " (it has no contacts)";
+    return f;
+  }
+  const double lo = *std::min_element(relative.begin(), relative.end());
+  const double hi = *std::max_element(relative.begin(), relative.end());
+  const int bins = 30;
+  const double log_lo = std::floor(std::log10(lo) * 4) / 4;
+  const double log_hi = std::max(std::ceil(std::log10(hi) * 4) / 4, log_lo + 0.25);
+  std::vector<double> lower(bins), upper(bins), count(bins, 0.0), fraction(bins);
+  for (int b = 0; b < bins; ++b) {
+    lower[b] = std::pow(10.0, log_lo + (log_hi - log_lo) * b / bins);
+    upper[b] = std::pow(10.0, log_lo + (log_hi - log_lo) * (b + 1) / bins);
+  }
+  for (double r : relative) {
+    int b = static_cast<int>((std::log10(r) - log_lo) / (log_hi - log_lo) * bins);
+    count[std::clamp(b, 0, bins - 1)] += 1;
+  }
+  for (int b = 0; b < bins; ++b) fraction[b] = count[b] / relative.size();
+  f.data = numeric_table({"lower", "upper", "contacts", "fraction"}, {lower, upper, count, fraction});
+  f.description = fmt::format(
+      "Share of the {} contacts at the end of stage {} by relative overlap delta / min(r_i, r_j) "
+      "(overlap over the smaller radius), on log-spaced bins; the dashed line marks the largest, "
+      "{:.3g} (the stage requires it below its max_relative_overlap).",
+      relative.size(), stage, hi);
+  // boxxyerror: x:y:xlow:xhigh:ylow:yhigh, a bar from 0 to its height.
+  f.plot = fmt::format(
+      "set logscale x\nset format x '10^{{%L}}'\n"
+      "set xlabel 'relative overlap {{/Symbol d}} / min(r_i, r_j)'\n"
+      "set ylabel 'share of contacts'\nset yrange [0:*]\n"
+      "set style fill solid 0.5 border lc rgb '#0072B2'\nset key top left\n"
+      "set arrow 1 from {0},graph 0 to {0},graph 1 nohead ls 114\n"
+      "plot DATA using (sqrt({1}*{2})):{3}:{1}:{2}:(0):{3} with boxxyerror lc rgb '#0072B2' "
+      "title 'contacts', \\\n"
+      "  NaN with lines ls 114 title sprintf('largest: %.3g', {0})\n",
+      hi, col("lower"), col("upper"), col("fraction"));
+  return f;
+}
+
+}  // namespace
+
+std::vector<Figure> run_figures(ReportSource& source, const SceneInfo& scene) {
+  std::vector<Figure> figures;
+  const std::string group = scene_group(scene);
+  const auto compress = source.artifact(scene.id, "compress", kRunFile);
+  if (compress) {
+    figures.push_back(compression_coordination(source, scene, *compress));
+    figures.push_back(compression_exit_criteria(source, scene, *compress));
+  } else {
+    figures.push_back(not_computed(fmt::format("scene-{}-compression-phi-z", scene.id), group,
+                                   "Packing fraction and coordination during compression",
+                                   "Fig. 4.2", "compress"));
+    figures.push_back(not_computed(fmt::format("scene-{}-compression-exit-criteria", scene.id), group,
+                                   "Exit criteria during compression", "Figs. 4.3 and A.5",
+                                   "compress"));
+  }
+  const auto adhere = source.artifact(scene.id, "adhere", kRunFile);
+  if (adhere) {
+    figures.push_back(adhesion_development(source, scene, *adhere));
+  } else {
+    figures.push_back(not_computed(fmt::format("scene-{}-adhesion-contacts", scene.id), group,
+                                   "Contacts during adhesion", "Figs. 4.5 and 4.6", "adhere"));
+  }
+  if (adhere || compress) {
+    figures.push_back(relative_overlaps(source, scene, adhere ? "adhere" : "compress",
+                                        adhere ? *adhere : *compress));
+  } else {
+    figures.push_back(not_computed(fmt::format("scene-{}-relative-overlaps", scene.id), group,
+                                   "Relative overlaps of the final contacts", "Fig. A.3 (left)",
+                                   "compress"));
+  }
+  return figures;
+}
+
+}  // namespace ppipe::report

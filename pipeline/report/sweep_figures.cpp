@@ -1,0 +1,131 @@
+// For any sweep: each bulk result's ensemble mean over the replicates with
+// its t interval (table ensemble_stats) against each swept parameter; the
+// other swept parameters, if any, make one curve each.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "pipeline/report/figure_families.h"
+#include "pipeline/report/figure_support.h"
+#include "pipeline/report/plot_style.h"
+
+namespace ppipe::report {
+
+namespace {
+
+// The quantities drawn, in this order when present: the packing's headline
+// numbers, then the LMPM's estimate. Every other one is in the table.
+const std::vector<std::pair<std::string, std::string>> kQuantities = {
+    {"packing", "phi"},           {"packing", "z"},
+    {"packing", "z_nr"},          {"packing", "rattler_fraction"},
+    {"lmpm", "phi_lmpm_components"}, {"lmpm", "phi_lmpm_bins"}};
+
+std::string axis_label(const std::string& source, const std::string& quantity) {
+  if (quantity == "phi") return "packing fraction {/Symbol f}";
+  if (quantity == "phi_lmpm_components") return "{/Symbol f}_{LMPM}, component means";
+  if (quantity == "phi_lmpm_bins") return "{/Symbol f}_{LMPM}, size bins";
+  if (quantity == "z") return "coordination number Z";
+  if (quantity == "z_nr") return "non-rattler coordination Z_{nr}";
+  if (quantity == "rattler_fraction") return "rattler fraction";
+  return source + " " + quantity;
+}
+
+Figure sweep_figure(ReportSource& source, const std::string& path) {
+  Figure f;
+  const std::string column = "swept_value";
+  f.name = "campaign-sweep-" + std::string(path);
+  for (char& c : f.name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '-';
+  }
+  f.group = "Campaign " + source.campaign();
+  f.title = "Ensemble means against " + path;
+  f.thesis_figures = "Sec. 4.2 (the thesis's sweeps)";
+  std::string pairs;
+  for (const auto& [s, q] : kQuantities) {
+    pairs += fmt::format("{}({}, {})", pairs.empty() ? "" : ", ", sql_literal(s), sql_literal(q));
+  }
+  const std::string json_path = sql_literal("$.\"" + path + "\"");
+  f.sql = fmt::format(
+      "SELECT json_extract(point, {0}) AS {1}, dense_rank() OVER (ORDER BY json_remove(point, {0})) "
+      "AS series, json_remove(point, {0}) AS other_swept, source, quantity, replicates, excluded, "
+      "mean, mean_ci_low, mean_ci_high, std FROM ensemble_stats WHERE campaign_id = {2} AND "
+      "component IS NULL AND (source, quantity) IN (VALUES {3}) ORDER BY source, quantity, series, {1}",
+      json_path, column, source.campaign_id(), pairs);
+  f.data = source.query(f.sql);
+  if (f.data.rows.empty()) return not_computed(f.name, f.group, f.title, f.thesis_figures, "ensemble");
+  // Which quantities and series are present.
+  const int source_c = column_index(f.data, "source"), quantity_c = column_index(f.data, "quantity");
+  const int series_c = column_index(f.data, "series"), other_c = column_index(f.data, "other_swept");
+  std::vector<std::pair<std::string, std::string>> present;
+  for (const auto& q : kQuantities) {
+    for (const auto& row : f.data.rows) {
+      if (cli::value_text(row[source_c]) == q.first && cli::value_text(row[quantity_c]) == q.second) {
+        present.push_back(q);
+        break;
+      }
+    }
+  }
+  std::map<std::int64_t, std::string> series;
+  for (const auto& row : f.data.rows) {
+    series[static_cast<std::int64_t>(number(row[series_c]))] = cli::value_text(row[other_c]);
+  }
+  std::int64_t replicates_min = -1, replicates_max = 0;
+  for (const auto& row : f.data.rows) {
+    const auto n = static_cast<std::int64_t>(number(row[column_index(f.data, "replicates")]));
+    replicates_min = replicates_min < 0 ? n : std::min(replicates_min, n);
+    replicates_max = std::max(replicates_max, n);
+  }
+  f.shows = fmt::format("every sweep point of campaign {}, {} replicates each", source.campaign(),
+                        replicates_min == replicates_max
+                            ? std::to_string(replicates_max)
+                            : fmt::format("{}-{}", replicates_min, replicates_max));
+  f.description =
+      "Mean over the replicates of each sweep point, with the 95 % t interval of the mean as "
+      "error bars" +
+      std::string(series.size() > 1 ? "; one curve per value of the other swept parameters." : ".");
+  const std::size_t panels = present.size();
+  const std::size_t columns = panels > 1 ? 2 : 1;
+  const std::size_t rows = (panels + columns - 1) / columns;
+  f.width_px = columns == 1 ? 800 : 1100;
+  f.height_px = 60 + 360 * static_cast<int>(rows);
+  const bool log_x = path == "sampling.target_n";
+  std::string plot = fmt::format("set multiplot layout {},{}\nset xlabel {} noenhanced\n{}set key top right\n"
+                                 "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nunset colorbox\n",
+                                 rows, columns, gp_string(path + (log_x ? " (particles)" : "")),
+                                 log_x ? "set logscale x\n" : "");
+  if (series.size() <= 1) plot += "unset key\n";
+  for (const auto& [s, q] : present) {
+    plot += fmt::format("set ylabel {}\nplot ", gp_string(axis_label(s, q)));
+    std::size_t i = 0;
+    for (const auto& [index, other] : series) {
+      const std::string only = fmt::format("strcol('source') eq {} && strcol('quantity') eq {} && {} == {}",
+                                           gp_string(s), gp_string(q), col("series"), index);
+      // Every column filtered: autoscaling counts the error bars too.
+      const std::string style =
+          series.size() == 1 ? fmt::format("ls {}", kStyleSimulation)
+                             : fmt::format("lc palette frac {:.3f} pt {} lw 1.5",
+                                           0.85 * i / (series.size() - 1), 4 + 2 * (i % 6));
+      plot += fmt::format(
+          "{0}DATA using {1}:({2} ? {3} : NaN):({2} ? {4} : NaN):({2} ? {5} : NaN) with yerrorlines "
+          "{6} title {7} noenhanced",
+          i ? ", \\\n  " : "", col(column), only, col("mean"), col("mean_ci_low"),
+          col("mean_ci_high"), style, gp_string(other == "{}" ? "mean" : other));
+      ++i;
+    }
+    plot += "\n";
+  }
+  f.plot = plot + "unset multiplot\n";
+  return f;
+}
+
+}  // namespace
+
+std::vector<Figure> sweep_figures(ReportSource& source) {
+  std::vector<Figure> figures;
+  for (const auto& path : source.swept_paths()) figures.push_back(sweep_figure(source, path));
+  return figures;
+}
+
+}  // namespace ppipe::report
