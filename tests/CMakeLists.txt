@@ -20,7 +20,8 @@ function(ppipe_test_folder folder)
   target_compile_definitions(${target} PRIVATE
     PPIPE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PPIPE_SOURCE_DIR="${PPIPE_ROOT}"
-    PPIPE_BINARY="$<TARGET_FILE:ppipe>")
+    PPIPE_BINARY="$<TARGET_FILE:ppipe>"
+    PPIPE_TEST_FIXTURE_DIR="${CMAKE_BINARY_DIR}/test-fixtures")
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endfunction()
 
@@ -28,7 +29,9 @@ ppipe_test_folder(physics ppipe_physics)
 ppipe_test_folder(geometry ppipe_geometry)
 ppipe_test_folder(lammps ppipe_lammps)
 ppipe_test_folder(unit ppipe_pipeline ppipe_stages ppipe_store ppipe_physics)
-ppipe_test_folder(scenario ppipe_pipeline)
+# The report's tests parse the SVGs it writes (libxml2).
+find_package(LibXml2 REQUIRED)
+ppipe_test_folder(scenario ppipe_pipeline LibXml2::LibXml2)
 add_subdirectory(bench)   # benchmark programs (tools/bench/ runs them); not tests
 if(PPIPE_FUZZ)
   add_subdirectory(fuzz)  # the recipe reader's fuzz target (tools/bench/fuzz_recipe.sh)

@@ -41,12 +41,12 @@ Figure residuals(ReportSource& source) {
   f.plot = fmt::format(
       "set size square\nset xrange [{2}:{3}]\nset yrange [{2}:{3}]\nset format x '%.3f'\n"
       "set format y '%.3f'\n"
-      "set xlabel '{{/Symbol f}}_{{LMPM}} at the fitted porosity'\n"
-      "set ylabel 'simulated packing fraction {{/Symbol f}}'\nset key top left\n"
+      "set xlabel 'φ_{{LMPM}} at the fitted porosity'\n"
+      "set ylabel 'simulated packing fraction φ'\nset key top left\n"
       "plot DATA using {0}:(strcol('classes') eq 'components' ? {1} : NaN) with points ls 108 "
       "title 'LMPM, component means', \\\n"
       "  DATA using {0}:(strcol('classes') eq 'bins' ? {1} : NaN) with points ls 109 title 'LMPM, size bins', \\\n"
-      "  x with lines ls 104 title '{{/Symbol f}} = {{/Symbol f}}_{{LMPM}}'\n",
+      "  x with lines ls 104 title 'φ = φ_{{LMPM}}'\n",
       col("phi_lmpm"), col("phi"), lo - pad, hi + pad);
   return f;
 }
@@ -79,7 +79,7 @@ Figure error_curve(ReportSource& source) {
     // Below the curves' minimum, left of the line for the component means
     // and right of it for the bins, so that two close minima stay legible.
     marks += fmt::format("set label {} sprintf('{} = %.3f', {}) at {},graph {} {} offset {},0 font ',10'\n",
-                         arrow, bins ? "{/Symbol h}_{0,min}, size bins" : "{/Symbol h}_{0,min}, component means",
+                         arrow, bins ? "η_{0,min}, size bins" : "η_{0,min}, component means",
                          n0, n0, bins ? 0.06 : 0.12, bins ? "right" : "left", bins ? -0.6 : 0.6);
   }
   f.shows = fmt::format("every scene of campaign {} with a packing fraction", source.campaign());
@@ -88,7 +88,7 @@ Figure error_curve(ReportSource& source) {
       "the initial porosity n0 of the LMPM, classes the component means or size bins; the dashed "
       "lines mark the error-minimising porosity found by the fit.";
   f.plot = fmt::format(
-      "set xlabel 'initial porosity {{/Symbol h}}_0'\nset ylabel '|{{/Symbol f}} - {{/Symbol f}}_{{LMPM}}| over the scenes'\n"
+      "set xlabel 'initial porosity η_0'\nset ylabel '|φ - φ_{{LMPM}}| over the scenes'\n"
       "set logscale y\nset format y '10^{{%L}}'\nset key top center font ',10'\n{0}"
       "plot DATA using {1}:(strcol('classes') eq 'components' ? {2} : NaN) with lines ls 108 title 'RMS, component means', \\\n"
       "  DATA using {1}:(strcol('classes') eq 'components' ? {3} : NaN) with lines ls 108 dt (2,3) title 'max |error|, component means', \\\n"

@@ -36,6 +36,14 @@ std::vector<Figure> master_curve_figures(ReportSource& source,
       "Each scene's size bins: top, the bin's mean specific volume e_i (V_cell / V_particle) "
       "against A_i^(2) = mean D^2 of the bin / mean D^2 (left) and A_i^(3) (right); bottom, "
       "the standard deviation s_e,i of the specific volume in the bin. Log x axes.";
+  // A bin of one particle has s_e,i = 0; with as many bins as particles
+  // every bin does, and the bottom panels say so rather than fail.
+  const bool spread_known = column_max(f.data, "specific_volume_std") > 0;
+  const std::string spread_range = spread_known ? "set yrange [0:*]\n" : "set yrange [0:1]\n";
+  if (!spread_known) {
+    f.description += " Every bin holds a single particle here, so s_e,i is 0: fewer master_curve.bins "
+                     "than particles per scene give a spread.";
+  }
   f.width_px = 1100;
   f.height_px = 800;
   // One colour per scene from the viridis map; points differ too.
@@ -59,7 +67,7 @@ std::vector<Figure> master_curve_figures(ReportSource& source,
            series_e2 + "\n" +
            "set xlabel 'normalised volume A_i^{(3)}'\nset ylabel 'specific volume e_i'\nplot " +
            series_e3 + "\n" +
-           "set xlabel 'normalised area A_i^{(2)}'\nset ylabel 'standard deviation s_{e,i}'\nplot " +
+           spread_range + "set xlabel 'normalised area A_i^{(2)}'\nset ylabel 'standard deviation s_{e,i}'\nplot " +
            series_s2 + "\n" +
            "set xlabel 'normalised volume A_i^{(3)}'\nset ylabel 'standard deviation s_{e,i}'\nplot " +
            series_s3 + "\nunset multiplot\n";

@@ -51,11 +51,11 @@ Figure compression_coordination(ReportSource& source, const SceneInfo& scene, co
                              "nonrattler_coordination"});
   f.plot = fmt::format(
       "set xlabel 'step (10^3 steps)'\n"
-      "set ylabel 'packing fraction {{/Symbol f}}'\n"
+      "set ylabel 'packing fraction φ'\n"
       "set y2label 'coordination number'\n"
       "set ytics nomirror\nset y2tics\nset y2range [0:*]\nset yrange [0:*]\n"
       "set key bottom right\n"
-      "plot DATA using ({0}/1e3):{1} with lines ls 101 title '{{/Symbol f}} (left axis)', \\\n"
+      "plot DATA using ({0}/1e3):{1} with lines ls 101 title 'φ (left axis)', \\\n"
       "  DATA using ({0}/1e3):{2} axes x1y2 with lines ls 103 title 'Z_{{nr}} (right axis)', \\\n"
       "  DATA using ({0}/1e3):{3} axes x1y2 with lines ls 102 title 'Z (right axis)', \\\n"
       "  6 axes x1y2 with lines ls 104 title 'Z = 6 (isostatic)'\n",
@@ -134,7 +134,7 @@ Figure adhesion_development(ReportSource& source, const SceneInfo& scene, const 
       "set ylabel 'share of particles'\nset yrange [0:1]\nset key center right\n"
       "plot DATA using ({0} > 0 ? {0} : NaN):{2} with linespoints ls 115 title 'N_{{Z=0}}/N', \\\n"
       "  DATA using ({0} > 0 ? {0} : NaN):{3} with linespoints ls 116 title 'N_{{Z<4}}/N', \\\n"
-      "  DATA using ({0} > 0 ? {0} : NaN):(1 - {3}) with linespoints ls 117 title 'N_{{Z{{/Symbol \\263}}4}}/N'\n"
+      "  DATA using ({0} > 0 ? {0} : NaN):(1 - {3}) with linespoints ls 117 title 'N_{{Z≥4}}/N'\n"
       "unset multiplot\n",
       col("step"), col("mean_coordination"), col("zero_contact_fraction"), col("rattler_fraction"));
   return f;
@@ -191,7 +191,7 @@ Figure relative_overlaps(ReportSource& source, const SceneInfo& scene, const std
   // boxxyerror: x:y:xlow:xhigh:ylow:yhigh, a bar from 0 to its height.
   f.plot = fmt::format(
       "set logscale x\nset format x '10^{{%L}}'\n"
-      "set xlabel 'relative overlap {{/Symbol d}} / min(r_i, r_j)'\n"
+      "set xlabel 'relative overlap δ / min(r_i, r_j)'\n"
       "set ylabel 'share of contacts'\nset yrange [0:*]\n"
       "set style fill solid 0.5 border lc rgb '#0072B2'\nset key top left\n"
       "set arrow 1 from {0},graph 0 to {0},graph 1 nohead ls 114\n"

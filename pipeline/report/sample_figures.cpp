@@ -61,7 +61,7 @@ Figure diameter_distributions(ReportSource& source, const SceneInfo& scene,
       source.object_key(scene.id, "sample"), scene.id);
   f.data = numeric_table({"component", "lower_um", "upper_um", "particles", "density_per_um"},
                          {component, lower, upper, particles, density});
-  f.plot = "set xlabel 'diameter d ({/Symbol m}m)'\nset ylabel 'probability density (1/{/Symbol m}m)'\n"
+  f.plot = "set xlabel 'diameter d (µm)'\nset ylabel 'probability density (1/µm)'\n"
            "set yrange [0:*]\n" + std::string(kComponentKey) + "plot " +
            per_component_clauses(names, "(" + col("lower_um") + " + " + col("upper_um") + ") / 2",
                                  col("density_per_um"), "histeps") +

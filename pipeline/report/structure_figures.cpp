@@ -32,7 +32,7 @@ Figure local_packing_histogram(ReportSource& source, const SceneInfo& scene) {
       "Share of the particles (all, and of each component) by local packing fraction "
       "phi_i = V_particle / V_cell of their radical Voronoi cell; the last bin holds phi_i >= 1.";
   f.plot = fmt::format(
-               "set xlabel 'local packing fraction {{/Symbol f}}_i = V_p / V_{{cell}}'\n"
+               "set xlabel 'local packing fraction φ_i = V_p / V_{{cell}}'\n"
                "set ylabel 'share of particles'\nset yrange [0:*]\nset xrange [0:1.05]\n"
                "{3}"
                "plot DATA using {0}:({1} == -1 ? {2} : NaN) with steps lc rgb '#000000' lw 2.5 "

@@ -23,9 +23,9 @@ const std::vector<std::pair<std::string, std::string>> kQuantities = {
     {"lmpm", "phi_lmpm_components"}, {"lmpm", "phi_lmpm_bins"}};
 
 std::string axis_label(const std::string& source, const std::string& quantity) {
-  if (quantity == "phi") return "packing fraction {/Symbol f}";
-  if (quantity == "phi_lmpm_components") return "{/Symbol f}_{LMPM}, component means";
-  if (quantity == "phi_lmpm_bins") return "{/Symbol f}_{LMPM}, size bins";
+  if (quantity == "phi") return "packing fraction φ";
+  if (quantity == "phi_lmpm_components") return "φ_{LMPM}, component means";
+  if (quantity == "phi_lmpm_bins") return "φ_{LMPM}, size bins";
   if (quantity == "z") return "coordination number Z";
   if (quantity == "z_nr") return "non-rattler coordination Z_{nr}";
   if (quantity == "rattler_fraction") return "rattler fraction";

@@ -55,7 +55,7 @@ Figure sigma_against_n(ReportSource& source) {
         gp_string("LMPM, component means" + suffix), col("sigma_lmpm_bins"),
         gp_string("LMPM, size bins" + suffix), col("sigma_mc"),
         gp_string("master curve" + suffix), col("dn_over_sqrt_n"),
-        gp_string("fit d_n / {/Symbol \\326}N" + suffix), col("power_law_sigma"),
+        gp_string("fit d_n / √N" + suffix), col("power_law_sigma"),
         gp_string("fit A N^b" + suffix));
     right += fmt::format(
         "{0}DATA using {1}:({2} ? {3}*{4} : NaN):({2} ? {5}*{4} : NaN):({2} ? {6}*{4} : NaN) with yerrorbars ls 107 title {7}, \\\n"
@@ -69,10 +69,57 @@ Figure sigma_against_n(ReportSource& source) {
   }
   f.plot = "set multiplot layout 1,2\nset logscale x\nset xlabel 'number of particles N'\n"
            "set offsets graph 0.05, graph 0.05, 0, 0\n"
-           "set logscale y\nset ylabel 'standard deviation {/Symbol s}_{/Symbol f}'\n"
+           "set logscale y\nset ylabel 'standard deviation σ_φ'\n"
            "set key bottom left font ',10'\nplot " + left + "\n"
-           "unset logscale y\nset ylabel '{/Symbol \\326}N {/Symbol s}_{/Symbol f}'\nset yrange [0:*]\n"
+           "unset logscale y\nset ylabel '√N σ_φ'\nset yrange [0:*]\n"
            "set key top right font ',10'\nplot " + right + "\nunset multiplot\n";
+  return f;
+}
+
+// Fig. 4.14 left (C.10-C.12 left): sigma_sim with its interval against the
+// LMPM's spread scaled by d*, mean and standard deviation over the
+// realisations, and the fit d_n / sqrt(N).
+Figure dstar_scaled_sigma(ReportSource& source) {
+  Figure f;
+  f.name = "campaign-dstar-sigma";
+  f.group = "Campaign " + source.campaign();
+  f.title = "Simulated spread against the LMPM's spread scaled by d*";
+  f.thesis_figures = "Fig. 4.14 (left), C.10-C.12 (left)";
+  f.sql = fmt::format(
+      "SELECT point, dense_rank() OVER (ORDER BY point) AS blend, n_particles, replicates, sigma_sim, "
+      "sigma_sim_ci_low, sigma_sim_ci_high, dstar_sigma_lmpm, dstar_sigma_lmpm_mean, "
+      "dstar_sigma_lmpm_std, dn_over_sqrt_n FROM variability WHERE campaign_id = {} "
+      "ORDER BY point, n_particles",
+      source.campaign_id());
+  f.data = source.query(f.sql);
+  if (f.data.rows.empty()) return not_computed(f.name, f.group, f.title, f.thesis_figures, "variability");
+  const double blends = column_max(f.data, "blend");
+  f.shows = fmt::format("{} blend(s) of campaign {}; each N over its replicates (column replicates)",
+                        static_cast<int>(blends), source.campaign());
+  f.description =
+      "sigma_sim with its 95 % chi-square interval (black), d* sigma_LMPM as the mean and standard "
+      "deviation over the realisations of sigma_LMPM (blue; d* fitted to each), and d_n / sqrt(N) "
+      "(dashed), against N on log-log axes.";
+  std::string plot;
+  for (int b = 1; b <= static_cast<int>(blends); ++b) {
+    const std::string only = fmt::format("{} == {}", col("blend"), b);
+    const std::string suffix = blends > 1 ? fmt::format(" (blend {})", b) : "";
+    const std::string lower = fmt::format("({} - {})", col("dstar_sigma_lmpm_mean"), col("dstar_sigma_lmpm_std"));
+    const std::string upper = fmt::format("({} + {})", col("dstar_sigma_lmpm_mean"), col("dstar_sigma_lmpm_std"));
+    plot += fmt::format(
+        "{0}DATA using {1}:({2} ? {3} : NaN):({2} ? {4} : NaN):({2} ? {5} : NaN) with yerrorbars ls 107 title {6}, \\\n"
+        "  DATA using ({1}*1.03):({2} ? {7} : NaN):({2} ? {8} : NaN):({2} ? {9} : NaN) with yerrorlines ls 108 title {10}, \\\n"
+        "  DATA using {1}:({2} ? {11} : NaN) with lines ls 111 title {12}",
+        b > 1 ? ", \\\n  " : "", col("n_particles"), only, col("sigma_sim"), col("sigma_sim_ci_low"),
+        col("sigma_sim_ci_high"), gp_string("σ_{sim}, 95 % interval" + suffix),
+        col("dstar_sigma_lmpm_mean"), lower, upper,
+        gp_string("d* σ_{LMPM}, mean and std over realisations" + suffix),
+        col("dn_over_sqrt_n"), gp_string("d_n / √N" + suffix));
+  }
+  f.plot = "set logscale xy\nset xlabel 'number of particles N'\n"
+           "set ylabel 'standard deviation of φ'\nset format y '10^{%L}'\n"
+           "set offsets graph 0.05, graph 0.05, 0, 0\nset key bottom left font ',10'\nplot " +
+           plot + "\n";
   return f;
 }
 
@@ -112,7 +159,7 @@ Figure dstar_distribution(ReportSource& source) {
 }  // namespace
 
 std::vector<Figure> variability_figures(ReportSource& source) {
-  return {sigma_against_n(source), dstar_distribution(source)};
+  return {sigma_against_n(source), dstar_scaled_sigma(source), dstar_distribution(source)};
 }
 
 }  // namespace ppipe::report

@@ -1,0 +1,286 @@
+// `ppipe report` through the real binary on the fixture campaign
+// (tests/scenario/report_support.h): every figure family is drawn, at the
+// size the page says, as a PNG and an SVG that parses and carries its axis
+// labels and legend; the numbers beside each figure are what a direct
+// query (or a direct read of the stored file) gives; missing data are
+// "not computed"; and nothing in the store changes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "store/hdf5_artifact.h"
+#include "tests/scenario/report_support.h"
+
+namespace ppipe::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The report of the fixture campaign (written once, shared by the tests).
+class ReportTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { fixture_ = new ReportFixture(report_fixture()); }
+  static void TearDownTestSuite() { delete fixture_; }
+  static fs::path dir() { return fixture_->report; }
+  static fs::path store() { return fixture_->store; }
+  static std::string csv(const std::string& name) { return read_file_text(dir() / (name + ".csv")); }
+
+  static ReportFixture* fixture_;
+};
+
+ReportFixture* ReportTest::fixture_ = nullptr;
+
+// The figure families and, for each, texts its SVG must hold (axis labels,
+// legend entries; enhanced text joins sub- and superscripts to the text).
+const std::map<std::string, std::vector<std::string>> kFigures = {
+    {"scene-1-diameter-distributions", {"diameter d", "probability density", "API", "filler"}},
+    {"scene-1-compression-phi-z", {"packing fraction", "coordination number", "Z = 6 (isostatic)", "step"}},
+    {"scene-1-compression-exit-criteria", {"Cundall parameter C", "pressure ratio PR", "C tolerance 0.01", "PR tolerance 0.001", "criterion value"}},
+    {"scene-1-adhesion-contacts", {"mean coordination number Z", "share of particles", "N"}},
+    {"scene-1-relative-overlaps", {"relative overlap", "share of contacts", "largest:"}},
+    {"scene-1-coordination-matrix", {"particles of component i", "contacts with particles of component j", "API", "filler"}},
+    {"scene-1-contact-numbers", {"contact number z", "share of the component's particles", "API", "filler"}},
+    {"scene-1-content-uniformity", {"sampling radius r", "concentration / bulk", "COV of the concentration", "Stange", "Hilden", "concentric shells"}},
+    {"scene-1-local-packing", {"local packing fraction", "share of particles", "all", "API", "filler"}},
+    {"campaign-master-curve", {"normalised area A", "normalised volume A", "specific volume e", "scene 1", "scene 6"}},
+    {"campaign-sweep-sampling-target-n", {"sampling.target_n (particles)", "packing fraction", "coordination number Z", "LMPM, size bins"}},
+    {"campaign-sigma-phi-against-n", {"number of particles N", "standard deviation", "simulations, 95 % interval", "LMPM, component means", "master curve"}},
+    {"campaign-dstar-sigma", {"number of particles N", "standard deviation of", "95 % interval", "mean and std over realisations"}},
+    {"campaign-dstar-distribution", {"d*", "probability density", "normal ("}},
+    {"campaign-lmpm-residuals", {"simulated packing fraction", "LMPM, component means", "LMPM, size bins"}},
+    {"campaign-lmpm-error-curve", {"initial porosity", "RMS, component means", "max |error|, size bins"}},
+};
+
+TEST_F(ReportTest, WritesEveryFigureAsPngAndSvgOfThePagesSize) {
+  const std::string html = read_file_text(dir() / "index.html");
+  const auto images = page_images(html);
+  for (const auto& [name, texts] : kFigures) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(images.count(name)) << "not on the page";
+    const auto [width, height] = images.at(name);
+    EXPECT_GE(width, 300);
+    EXPECT_GE(height, 300);
+    const auto png = png_size(dir() / (name + ".png"));
+    EXPECT_EQ(png.first, static_cast<std::uint32_t>(width));
+    EXPECT_EQ(png.second, static_cast<std::uint32_t>(height));
+    EXPECT_GT(fs::file_size(dir() / (name + ".png")), 5000u);  // more than an empty frame
+    const SvgContent svg = read_svg(dir() / (name + ".svg"));
+    ASSERT_TRUE(svg.parsed);
+    EXPECT_EQ(svg.width, std::to_string(width));
+    EXPECT_EQ(svg.height, std::to_string(height));
+    for (const auto& text : texts) EXPECT_TRUE(svg.has_text(text)) << "no text '" << text << "'";
+    EXPECT_TRUE(fs::exists(dir() / (name + ".gp")));
+  }
+  EXPECT_EQ(images.size(), kFigures.size()) << "a figure the test does not know";
+  EXPECT_EQ(html.find("not computed"), std::string::npos);
+}
+
+TEST_F(ReportTest, CaptionsNameTheThesisFigureTheScenesAndTheSql) {
+  const std::string html = read_file_text(dir() / "index.html");
+  for (const char* text : {"corresponds to thesis Fig. 4.2)", "corresponds to thesis Fig. 4.8)",
+                           "corresponds to thesis Figs. 4.13 and 4.15)", "Shows: scene 1 (",
+                           "SELECT component_i, name_i, component_j"}) {
+    EXPECT_NE(html.find(text), std::string::npos) << text;
+  }
+  // Offline: nothing from elsewhere.
+  EXPECT_EQ(html.find("http"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+}
+
+// One test per figure family: the CSV beside the figure is what a direct
+// query of the same data gives.
+TEST_F(ReportTest, CoordinationMatrixCsvIsTheTable) {
+  EXPECT_EQ(csv("scene-1-coordination-matrix"),
+            query_csv(store(), "SELECT component_i, name_i, component_j, name_j, particles_i, contacts, "
+                               "coordination FROM coordination_matrix WHERE scene_id = 1 "
+                               "ORDER BY component_i, component_j"));
+}
+
+TEST_F(ReportTest, ContactNumberCsvIsTheTable) {
+  EXPECT_EQ(csv("scene-1-contact-numbers"),
+            query_csv(store(), "SELECT component, name, contacts, particles, fraction FROM "
+                               "contact_number_distribution WHERE scene_id = 1 ORDER BY component, contacts"));
+}
+
+TEST_F(ReportTest, UniformityCsvIsTheTable) {
+  EXPECT_EQ(csv("scene-1-content-uniformity"),
+            query_csv(store(), "SELECT component, name, shell, radius, bulk_concentration, "
+                               "mean_concentration, p10_concentration, p90_concentration, cov, "
+                               "stange_cov, hilden_cov FROM uniformity_curve WHERE scene_id = 1 "
+                               "ORDER BY component, shell"));
+}
+
+TEST_F(ReportTest, LocalPackingCsvIsTheTable) {
+  EXPECT_EQ(csv("scene-1-local-packing"),
+            query_csv(store(), "SELECT component, name, bin, lower, upper, particles, fraction FROM "
+                               "local_packing_histogram WHERE scene_id = 1 ORDER BY component, bin"));
+}
+
+TEST_F(ReportTest, MasterCurveCsvIsTheTableOfEveryScene) {
+  EXPECT_EQ(csv("campaign-master-curve"),
+            query_csv(store(), "SELECT scene_id, bin, particles, mean_diameter, normalised_area, "
+                               "normalised_volume, specific_volume, specific_volume_std FROM "
+                               "master_curve_bins WHERE scene_id IN (1, 2, 3, 4, 5, 6) ORDER BY scene_id, bin"));
+}
+
+TEST_F(ReportTest, SweepCsvIsTheEnsembleMeans) {
+  // Only the columns a reader checks by hand: value, quantity, mean, interval.
+  const std::string direct = query_csv(
+      store(), "SELECT json_extract(point, '$.\"sampling.target_n\"') AS swept_value, 1 AS series, "
+               "'{}' AS other_swept, source, quantity, replicates, excluded, mean, mean_ci_low, "
+               "mean_ci_high, std FROM ensemble_stats WHERE component IS NULL AND "
+               "(source, quantity) IN (VALUES ('packing', 'phi'), ('packing', 'z'), ('packing', 'z_nr'), "
+               "('packing', 'rattler_fraction'), ('lmpm', 'phi_lmpm_components'), "
+               "('lmpm', 'phi_lmpm_bins')) ORDER BY source, quantity, swept_value");
+  EXPECT_EQ(csv("campaign-sweep-sampling-target-n"), direct);
+}
+
+TEST_F(ReportTest, VariabilityCsvIsTheTable) {
+  EXPECT_EQ(csv("campaign-sigma-phi-against-n"),
+            query_csv(store(), "SELECT point, 1 AS blend, n_particles, replicates, excluded, phi_mean, "
+                               "sigma_sim, sigma_sim_ci_low, sigma_sim_ci_high, sqrt_n_sigma_sim, "
+                               "sigma_lmpm, sigma_lmpm_bins, sigma_mc, dn_over_sqrt_n, power_law_sigma "
+                               "FROM variability ORDER BY n_particles"));
+  EXPECT_EQ(csv("campaign-dstar-sigma"),
+            query_csv(store(), "SELECT point, 1 AS blend, n_particles, replicates, sigma_sim, "
+                               "sigma_sim_ci_low, sigma_sim_ci_high, dstar_sigma_lmpm, "
+                               "dstar_sigma_lmpm_mean, dstar_sigma_lmpm_std, dn_over_sqrt_n "
+                               "FROM variability ORDER BY n_particles"));
+  EXPECT_EQ(csv("campaign-dstar-distribution"),
+            query_csv(store(), "SELECT point, classes, realisation, d_star FROM variability_dstar "
+                               "ORDER BY point, classes, realisation"));
+}
+
+TEST_F(ReportTest, LmpmFitCsvIsTheTables) {
+  EXPECT_EQ(csv("campaign-lmpm-residuals"),
+            query_csv(store(), "SELECT classes, point, replicate, n_particles, phi, phi_lmpm, residual "
+                               "FROM lmpm_fit_residuals ORDER BY classes, phi_lmpm"));
+  EXPECT_EQ(csv("campaign-lmpm-error-curve"),
+            query_csv(store(), "SELECT classes, n0, mean_residual, rms_residual, max_abs_residual "
+                               "FROM lmpm_fit_curve ORDER BY classes, n0"));
+}
+
+// The columns of a CSV the report wrote (numbers only, header skipped).
+std::vector<std::vector<double>> csv_numbers(const std::string& text) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) row.push_back(field.empty() ? NAN : std::stod(field));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+fs::path object_file(const fs::path& store, int scene, const std::string& stage, const std::string& file) {
+  std::string key = query_csv(store, "SELECT key FROM scene_stages WHERE scene_id = " +
+                                         std::to_string(scene) + " AND stage = '" + stage + "'");
+  key = key.substr(key.find('\n') + 1, 32);
+  return store / "objects" / key.substr(0, 2) / key / file;
+}
+
+TEST_F(ReportTest, TimeSeriesCsvIsTheStoredRun) {
+  const store::Hdf5Reader run(object_file(store(), 1, "compress", "run.h5"));
+  const auto rows = csv_numbers(csv("scene-1-compression-phi-z"));
+  const auto step = run.read_doubles("timeseries/step");
+  const auto phi = run.read_doubles("timeseries/packing_fraction");
+  const auto z_nr = run.read_doubles("timeseries/nonrattler_coordination");
+  ASSERT_EQ(rows.size(), step.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][0], step[i]);
+    EXPECT_EQ(rows[i][1], phi[i]);
+    EXPECT_EQ(rows[i][3], z_nr[i]);
+  }
+  const auto criteria = csv_numbers(csv("scene-1-compression-exit-criteria"));
+  const auto cundall = run.read_doubles("timeseries/cundall");
+  ASSERT_EQ(criteria.size(), cundall.size());
+  // A value that is not finite (C is infinite before the first contact) is
+  // an empty field, as SQL's NULL.
+  for (std::size_t i = 0; i < criteria.size(); ++i) {
+    if (std::isfinite(cundall[i])) EXPECT_EQ(criteria[i][1], cundall[i]);
+    else EXPECT_TRUE(std::isnan(criteria[i][1]));
+  }
+}
+
+TEST_F(ReportTest, DiameterHistogramCountsEveryParticleOfItsComponent) {
+  const auto rows = csv_numbers(csv("scene-1-diameter-distributions"));
+  std::map<int, double> counted, density_integral;
+  for (const auto& row : rows) {
+    counted[static_cast<int>(row[0])] += row[3];
+    density_integral[static_cast<int>(row[0])] += row[4] * (row[2] - row[1]);
+  }
+  const std::string n = query_csv(store(), "SELECT component, value FROM component_results WHERE "
+                                           "scene_id = 1 AND stage = 'sample' AND name = 'n' ORDER BY component");
+  EXPECT_EQ(n, "component,value\n0," + std::to_string(static_cast<int>(counted[0])) + "\n1," +
+                   std::to_string(static_cast<int>(counted[1])) + "\n");
+  for (const auto& [component, integral] : density_integral) EXPECT_NEAR(integral, 1.0, 1e-9);
+}
+
+TEST_F(ReportTest, OverlapHistogramCountsTheStoredContacts) {
+  const store::Hdf5Reader run(object_file(store(), 1, "adhere", "run.h5"));
+  const auto overlap = run.read_doubles("contacts/overlap");
+  double counted = 0;
+  for (const auto& row : csv_numbers(csv("scene-1-relative-overlaps"))) counted += row[2];
+  EXPECT_EQ(counted, static_cast<double>(overlap.size()));
+}
+
+TEST_F(ReportTest, WritesNothingIntoTheStore) {
+  // On a copy, so that no other test's run on the fixture store can change it meanwhile.
+  TempDir copy;
+  fs::copy(store(), copy / "store", fs::copy_options::recursive);
+  const auto snapshot = [&] {
+    std::map<std::string, std::string> files;
+    for (const auto& entry : fs::recursive_directory_iterator(copy / "store")) {
+      files[entry.path().string()] = entry.is_regular_file() ? read_file_text(entry.path()) : "(folder)";
+    }
+    return files;
+  };
+  const auto before = snapshot();
+  const auto result = ppipe({"report", (copy / "store").string(), "-o", (copy / "out").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(snapshot() == before) << "the store changed";
+  EXPECT_TRUE(fs::exists(copy / "out" / "index.html"));
+}
+
+TEST(Report, MissingDataAreNotComputedNeverAnError) {
+  TempDir dir;
+  const auto recipe = write_recipe(dir, small_recipe(1, 100));  // sample and place only
+  ASSERT_EQ(ppipe({"run", recipe.string(), "-q"}).exit_code, 0);
+  const auto result = ppipe({"report", recipe.string(), "-o", (dir / "out").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("not computed"), std::string::npos) << result.out;
+  const std::string html = read_file_text(dir / "out" / "index.html");
+  for (const char* output : {"compress", "adhere", "coordination", "uniformity", "local_packing",
+                             "master_curve", "ensemble", "variability", "lmpm_fit"}) {
+    EXPECT_NE(html.find(std::string("not computed: add ") + output + " to outputs"), std::string::npos)
+        << output;
+  }
+  EXPECT_EQ(png_size(dir / "out" / "scene-1-diameter-distributions.png").first, 900u);
+  EXPECT_FALSE(fs::exists(dir / "out" / "scene-1-coordination-matrix.png"));
+}
+
+TEST(Report, BadArgumentsExitTwoWithOneLine) {
+  TempDir dir;
+  const auto recipe = write_recipe(dir, small_recipe(1, 100));
+  ASSERT_EQ(ppipe({"run", recipe.string(), "-q"}).exit_code, 0);
+  const auto store = dir / ".ppipe";
+  auto result = ppipe({"report", store.string(), "--campaign", "nope", "-o", (dir / "out").string()});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("no campaign 'nope' in the store (it holds: scenario)"), std::string::npos) << result.err;
+  result = ppipe({"report", recipe.string(), "--scene", "99", "-o", (dir / "out").string()});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("scene 99 is not an active scene of campaign scenario"), std::string::npos) << result.err;
+  result = ppipe({"report", recipe.string(), "-o", (store / "figures").string()});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("is inside the store"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(store / "figures"));
+  result = ppipe({"report", (dir / "missing").string(), "-o", (dir / "out").string()});
+  EXPECT_EQ(result.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace ppipe::testing
