@@ -10,7 +10,7 @@
 namespace ppipe::report {
 
 // run_figures.cpp: the LAMMPS stages' time series and final contacts
-// (run.h5): Figs. 4.2, 4.3 / A.5, 4.5-4.6, A.3.
+// (run.h5): Figs. 4.2, 4.3 / A.5, 4.5-4.6, A.3-A.4.
 std::vector<Figure> run_figures(ReportSource& source, const SceneInfo& scene);
 // sample_figures.cpp: the sampled diameters (sample.h5), Fig. 4.1.
 std::vector<Figure> sample_figures(ReportSource& source, const SceneInfo& scene);

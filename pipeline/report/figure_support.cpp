@@ -58,6 +58,33 @@ std::string component_tics(const std::vector<std::string>& components) {
   return tics + ")";
 }
 
+std::string log_tics(double low, double high) {
+  std::string tics;
+  if (!(low > 0) || !(high >= low)) return "autofreq";
+  for (int e = static_cast<int>(std::floor(std::log10(low))); e <= static_cast<int>(std::ceil(std::log10(high))); ++e) {
+    for (const double m : {1.0, 2.0, 5.0}) {
+      const double v = m * std::pow(10.0, e);
+      if (v < low / 1.5 || v > high * 1.5) continue;
+      tics += fmt::format("{}{:g}", tics.empty() ? "" : ", ", v);
+    }
+  }
+  return tics.empty() ? "autofreq" : "(" + tics + ")";
+}
+
+std::string swept_log_axis(const Table& table, const std::string& column) {
+  const int c = column_index(table, column);
+  std::set<double> values;
+  for (const auto& row : table.rows) {
+    const double v = number(row[c]);
+    if (std::isfinite(v) && v > 0) values.insert(v);
+  }
+  if (values.empty()) return "";
+  std::string tics;
+  for (const double v : values) tics += fmt::format("{}{:g}", tics.empty() ? "" : ", ", v);
+  return fmt::format("set xrange [{:g}:{:g}]\nset format x '%g'\nset xtics ({})\nset mxtics default\n",
+                     *values.begin() / 1.25, *values.rbegin() * 1.25, tics);
+}
+
 int column_index(const Table& table, const std::string& column) {
   for (std::size_t c = 0; c < table.columns.size(); ++c) {
     if (table.columns[c] == column) return static_cast<int>(c);

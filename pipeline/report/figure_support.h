@@ -37,6 +37,15 @@ std::string col(const std::string& name);
 double column_max(const Table& table, const std::string& column);
 double column_min_positive(const Table& table, const std::string& column);
 
+// gnuplot tics at 1, 2 and 5 times each power of ten in [low, high]: a log
+// axis spanning about a decade gets labels ("(0.5, 1, 2, 5)").
+std::string log_tics(double low, double high);
+
+// For a log axis of a few swept values (N of an N-sweep): the range a
+// little beyond them and a tic at each distinct value, "set xrange [..]\n
+// set xtics (200, 500, 1000)\n".
+std::string swept_log_axis(const Table& table, const std::string& column);
+
 // Numeric value of a cell (NaN for NULL or text).
 double number(const pipeline::SqlValue& value);
 int column_index(const Table& table, const std::string& column);

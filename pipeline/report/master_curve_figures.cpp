@@ -36,16 +36,18 @@ std::vector<Figure> master_curve_figures(ReportSource& source,
       "Each scene's size bins: top, the bin's mean specific volume e_i (V_cell / V_particle) "
       "against A_i^(2) = mean D^2 of the bin / mean D^2 (left) and A_i^(3) (right); bottom, "
       "the standard deviation s_e,i of the specific volume in the bin. Log x axes.";
-  // A bin of one particle has s_e,i = 0; with as many bins as particles
-  // every bin does, and the bottom panels say so rather than fail.
+  // A bin of one particle has s_e,i = 0. With as many bins as particles
+  // every bin has one, and the spread's panels are left out rather than
+  // drawn flat at zero.
   const bool spread_known = column_max(f.data, "specific_volume_std") > 0;
-  const std::string spread_range = spread_known ? "set yrange [0:*]\n" : "set yrange [0:1]\n";
   if (!spread_known) {
-    f.description += " Every bin holds a single particle here, so s_e,i is 0: fewer master_curve.bins "
-                     "than particles per scene give a spread.";
+    f.description = "Each scene's size bins: the bin's mean specific volume e_i (V_cell / V_particle) "
+                    "against A_i^(2) = mean D^2 of the bin / mean D^2 (left) and A_i^(3) (right), log "
+                    "x axes. Every bin holds a single particle here, so s_e,i (Fig. 4.11) is not "
+                    "drawn: fewer master_curve.bins than particles per scene give a spread.";
   }
   f.width_px = 1100;
-  f.height_px = 800;
+  f.height_px = spread_known ? 800 : 420;
   // One colour per scene from the viridis map; points differ too.
   std::string series_e2, series_e3, series_s2, series_s3;
   const std::size_t n = scenes.size();
@@ -62,15 +64,19 @@ std::vector<Figure> master_curve_figures(ReportSource& source,
     series_s3 += fmt::format("{}DATA using {}:({} ? {} : NaN) {} title {}", sep, col("normalised_volume"), only, col("specific_volume_std"), style, title);
   }
   const std::string key = n > 8 ? "unset key\n" : "set key top right\n";
-  f.plot = "set multiplot layout 2,2\nset logscale x\nunset colorbox\n" + key +
+  f.plot = std::string(spread_known ? "set multiplot layout 2,2\n" : "set multiplot layout 1,2\n") +
+           "set logscale x\nunset colorbox\n" + key +
            "set xlabel 'normalised area A_i^{(2)}'\nset ylabel 'specific volume e_i'\nplot " +
            series_e2 + "\n" +
            "set xlabel 'normalised volume A_i^{(3)}'\nset ylabel 'specific volume e_i'\nplot " +
-           series_e3 + "\n" +
-           spread_range + "set xlabel 'normalised area A_i^{(2)}'\nset ylabel 'standard deviation s_{e,i}'\nplot " +
-           series_s2 + "\n" +
-           "set xlabel 'normalised volume A_i^{(3)}'\nset ylabel 'standard deviation s_{e,i}'\nplot " +
-           series_s3 + "\nunset multiplot\n";
+           series_e3 + "\n";
+  if (spread_known) {
+    f.plot += "set xlabel 'normalised area A_i^{(2)}'\nset ylabel 'standard deviation s_{e,i}'\nplot " +
+              series_s2 + "\n" +
+              "set xlabel 'normalised volume A_i^{(3)}'\nset ylabel 'standard deviation s_{e,i}'\nplot " +
+              series_s3 + "\n";
+  }
+  f.plot += "unset multiplot\n";
   return {f};
 }
 

@@ -38,8 +38,8 @@ inline constexpr int kStyleRattlers = 116;       // share of rattlers (< 4 conta
 inline constexpr int kStyleNonRattlers = 117;    // share of non-rattlers: blue solid
 
 // The legend of a figure with one curve per component: beside the plot,
-// where it never covers a curve, titled.
-inline constexpr const char* kComponentKey = "set key outside right top title 'component'\n";
+// where it never covers a curve.
+inline constexpr const char* kComponentKey = "set key outside right top\n";
 
 // gnuplot string literal (single quotes doubled).
 std::string gp_string(const std::string& text);

@@ -128,7 +128,7 @@ Figure adhesion_development(ReportSource& source, const SceneInfo& scene, const 
   f.height_px = 480;
   f.plot = fmt::format(
       "set multiplot layout 1,2\n"
-      "set logscale x\nset xlabel 'step'\nset format x '10^{{%L}}'\n"
+      "set logscale x\nset autoscale xfix\nset xlabel 'step'\nset format x '10^{{%L}}'\n"
       "set ylabel 'mean coordination number Z'\nset key bottom right\n"
       "plot DATA using ({0} > 0 ? {0} : NaN):{1} with linespoints ls 102 title 'Z'\n"
       "set ylabel 'share of particles'\nset yrange [0:1]\nset key center right\n"
@@ -202,6 +202,62 @@ Figure relative_overlaps(ReportSource& source, const SceneInfo& scene, const std
   return f;
 }
 
+// Fig. A.3 (A.4 after adhesion), right: each particle's largest relative
+// overlap delta / r_i over its contacts against its radius r_i (Appendix
+// A.3 divides by the particle's own radius), log-log.
+Figure overlap_against_radius(ReportSource& source, const SceneInfo& scene, const std::string& stage,
+                              const fs::path& run) {
+  const store::Hdf5Reader reader(run);
+  const auto overlap = reader.read_doubles("contacts/overlap");
+  const auto pairs = reader.read_ints("contacts/pairs");
+  const auto diameters = reader.read_doubles("particles/diameters");
+  std::vector<double> largest(diameters.size(), 0.0);
+  for (std::size_t m = 0; m < overlap.size(); ++m) {
+    for (const int i : {pairs.at(2 * m), pairs.at(2 * m + 1)}) {
+      const double radius = 0.5 * diameters.at(i);
+      if (radius > 0) largest[i] = std::max(largest[i], overlap[m] / radius);
+    }
+  }
+  // The components are in the particles.h5 beside run.h5, in the same order.
+  const store::Hdf5Reader particles(run.parent_path() / "particles.h5");
+  const auto components = particles.read_ints("particles/components");
+  std::vector<double> particle, component, radius, relative;
+  for (std::size_t i = 0; i < diameters.size(); ++i) {
+    if (largest[i] <= 0) continue;  // no overlapping contact
+    particle.push_back(static_cast<double>(i));
+    component.push_back(i < components.size() ? components[i] : -1);
+    radius.push_back(0.5 * diameters[i]);
+    relative.push_back(largest[i]);
+  }
+  Figure f;
+  f.name = fmt::format("scene-{}-relative-overlap-radius", scene.id);
+  f.group = scene_group(scene);
+  f.title = "Largest relative overlap of each particle against its radius (" + stage + ")";
+  f.thesis_figures = stage == "adhere" ? "Fig. A.4 (right)" : "Fig. A.3 (right)";
+  f.shows = scene_shows(scene);
+  f.artifact_source = artifact_text(source, scene.id, stage,
+                                    "contacts/overlap, contacts/pairs, particles/diameters; "
+                                    "particles/components of particles.h5 beside it");
+  if (relative.empty()) return not_computed(f.name, f.group, f.title, f.thesis_figures, stage);
+  f.data = numeric_table({"particle", "component", "radius", "relative_overlap"},
+                         {particle, component, radius, relative});
+  f.description = fmt::format(
+      "For each of the {} particles with an overlapping contact at the end of stage {}: the "
+      "largest delta / r_i over its contacts, against r_i (in smallest diameters d_min), log-log.",
+      relative.size(), stage);
+  f.plot = fmt::format("set logscale xy\nset format '%g'\nset xtics {}\nset ytics {}\n",
+                       log_tics(column_min_positive(f.data, "radius"), column_max(f.data, "radius")),
+                       log_tics(column_min_positive(f.data, "relative_overlap"),
+                                column_max(f.data, "relative_overlap"))) +
+           "set xlabel 'particle radius r_i (d_{min})'\n"
+           "set ylabel 'largest relative overlap δ / r_i'\n" + std::string(kComponentKey) +
+           "set autoscale fix\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\nplot " +
+           per_component_clauses(source.components(), col("radius"), col("relative_overlap"),
+                                 "points ps 0.7") +
+           "\n";
+  return f;
+}
+
 }  // namespace
 
 std::vector<Figure> run_figures(ReportSource& source, const SceneInfo& scene) {
@@ -229,10 +285,15 @@ std::vector<Figure> run_figures(ReportSource& source, const SceneInfo& scene) {
   if (adhere || compress) {
     figures.push_back(relative_overlaps(source, scene, adhere ? "adhere" : "compress",
                                         adhere ? *adhere : *compress));
+    figures.push_back(overlap_against_radius(source, scene, adhere ? "adhere" : "compress",
+                                             adhere ? *adhere : *compress));
   } else {
     figures.push_back(not_computed(fmt::format("scene-{}-relative-overlaps", scene.id), group,
                                    "Relative overlaps of the final contacts", "Fig. A.3 (left)",
                                    "compress"));
+    figures.push_back(not_computed(fmt::format("scene-{}-relative-overlap-radius", scene.id), group,
+                                   "Largest relative overlap of each particle against its radius",
+                                   "Fig. A.3 (right)", "compress"));
   }
   return figures;
 }

@@ -115,9 +115,12 @@ Figure uniformity_curves(ReportSource& source, const SceneInfo& scene) {
         "set format y '10^{{%L}}'\n{1}"
         "plot DATA using {2}:({3} && {4} > 0 ? {4} : NaN) with lines ls 103 title 'concentric shells', \\\n"
         "  DATA using {2}:({3} && {5} > 0 ? {5} : NaN) with lines ls 112 title 'Stange', \\\n"
-        "  DATA using {2}:({3} && {6} > 0 ? {6} : NaN) with lines ls 113 title 'Hilden'\n",
+        "  DATA using {2}:({3} && {6} > 0 ? {6} : NaN) with lines ls 113 title 'Hilden', \\\n"
+        "  NaN with lines ls 114 title {7}, NaN with lines ls 111 title {8}\n",
         gp_string(fmt::format("{}: COV, r = L = {:.3g} d_{{min}}", names[k], L)), marks,
-        col("radius"), only, col("cov"), col("stange_cov"), col("hilden_cov"));
+        col("radius"), only, col("cov"), col("stange_cov"), col("hilden_cov"),
+        gp_string(fmt::format("shells at r = L: {:.3g}", cov_L)),
+        gp_string(fmt::format("Stange at r = L: {:.3g}", stange_L)));
   }
   f.plot = plot + "unset multiplot\n";
   return f;

@@ -92,9 +92,9 @@ Figure sweep_figure(ReportSource& source, const std::string& path) {
   f.height_px = 60 + 360 * static_cast<int>(rows);
   const bool log_x = path == "sampling.target_n";
   std::string plot = fmt::format("set multiplot layout {},{}\nset xlabel {} noenhanced\n{}set key top right\n"
-                                 "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nunset colorbox\n",
+                                 "set offsets graph 0.08, graph 0.08, graph 0.05, graph 0.05\nunset colorbox\n",
                                  rows, columns, gp_string(path + (log_x ? " (particles)" : "")),
-                                 log_x ? "set logscale x\n" : "");
+                                 log_x ? "set logscale x\n" + swept_log_axis(f.data, column) : std::string());
   if (series.size() <= 1) plot += "unset key\n";
   for (const auto& [s, q] : present) {
     plot += fmt::format("set ylabel {}\nplot ", gp_string(axis_label(s, q)));

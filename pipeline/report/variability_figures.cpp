@@ -67,11 +67,13 @@ Figure sigma_against_n(ReportSource& source) {
         col("sigma_lmpm_bins"), gp_string("LMPM, size bins" + suffix), col("sigma_mc"),
         gp_string("master curve" + suffix));
   }
-  f.plot = "set multiplot layout 1,2\nset logscale x\nset xlabel 'number of particles N'\n"
-           "set offsets graph 0.05, graph 0.05, 0, 0\n"
+  const std::string n_tics = swept_log_axis(f.data, "n_particles");
+  f.plot = "set multiplot layout 1,2\nset logscale x\n" + n_tics + "set xlabel 'number of particles N'\n"
+           ""
            "set logscale y\nset ylabel 'standard deviation σ_φ'\n"
            "set key bottom left font ',10'\nplot " + left + "\n"
            "unset logscale y\nset ylabel '√N σ_φ'\nset yrange [0:*]\n"
+           "set offsets 0, 0, graph 0.35, 0\n"
            "set key top right font ',10'\nplot " + right + "\nunset multiplot\n";
   return f;
 }
@@ -116,9 +118,11 @@ Figure dstar_scaled_sigma(ReportSource& source) {
         gp_string("d* σ_{LMPM}, mean and std over realisations" + suffix),
         col("dn_over_sqrt_n"), gp_string("d_n / √N" + suffix));
   }
-  f.plot = "set logscale xy\nset xlabel 'number of particles N'\n"
+  f.plot = "set logscale xy\n" +
+           swept_log_axis(f.data, "n_particles") +
+           "set xlabel 'number of particles N'\n"
            "set ylabel 'standard deviation of φ'\nset format y '10^{%L}'\n"
-           "set offsets graph 0.05, graph 0.05, 0, 0\nset key bottom left font ',10'\nplot " +
+           "set key bottom left font ',10'\nplot " +
            plot + "\n";
   return f;
 }

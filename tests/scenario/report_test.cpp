@@ -38,6 +38,7 @@ const std::map<std::string, std::vector<std::string>> kFigures = {
     {"scene-1-compression-exit-criteria", {"Cundall parameter C", "pressure ratio PR", "C tolerance 0.01", "PR tolerance 0.001", "criterion value"}},
     {"scene-1-adhesion-contacts", {"mean coordination number Z", "share of particles", "N"}},
     {"scene-1-relative-overlaps", {"relative overlap", "share of contacts", "largest:"}},
+    {"scene-1-relative-overlap-radius", {"particle radius r", "largest relative overlap", "API", "filler"}},
     {"scene-1-coordination-matrix", {"particles of component i", "contacts with particles of component j", "API", "filler"}},
     {"scene-1-contact-numbers", {"contact number z", "share of the component's particles", "API", "filler"}},
     {"scene-1-content-uniformity", {"sampling radius r", "concentration / bulk", "COV of the concentration", "Stange", "Hilden", "concentric shells"}},
