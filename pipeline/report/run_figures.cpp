@@ -117,8 +117,9 @@ Figure adhesion_development(ReportSource& source, const SceneInfo& scene, const 
   f.description =
       "During the adhesion stage: the mean coordination number Z (left) and, as shares of all "
       "particles (right), those without a contact (N_{Z=0}/N), the rattlers with fewer than 4 "
-      "contacts (N_{Z<4}/N) and the non-rattlers (N_{Z>=4}/N); steps on a log scale. The run "
-      "records these shares, not every contact-number class of Fig. 4.5.";
+      "contacts (N_{Z<4}/N) and the non-rattlers (N_{Z>=4}/N), from the state the compression "
+      "left (step 0) on; step + 1 on a log scale, so that step 0 is drawn. The run records "
+      "these shares, not every contact-number class of Fig. 4.5.";
   f.shows = scene_shows(scene);
   f.artifact_source = artifact_text(source, scene.id, "adhere",
                                     "timeseries/step, mean_coordination, zero_contact_fraction, "
@@ -128,13 +129,13 @@ Figure adhesion_development(ReportSource& source, const SceneInfo& scene, const 
   f.height_px = 480;
   f.plot = fmt::format(
       "set multiplot layout 1,2\n"
-      "set logscale x\nset autoscale xfix\nset xlabel 'step'\nset format x '10^{{%L}}'\n"
+      "set logscale x\nset autoscale xfix\nset xlabel 'step + 1 (log scale)'\nset format x '10^{{%L}}'\n"
       "set ylabel 'mean coordination number Z'\nset key bottom right\n"
-      "plot DATA using ({0} > 0 ? {0} : NaN):{1} with linespoints ls 102 title 'Z'\n"
+      "plot DATA using ({0} + 1):{1} with linespoints ls 102 title 'Z'\n"
       "set ylabel 'share of particles'\nset yrange [0:1]\nset key center right\n"
-      "plot DATA using ({0} > 0 ? {0} : NaN):{2} with linespoints ls 115 title 'N_{{Z=0}}/N', \\\n"
-      "  DATA using ({0} > 0 ? {0} : NaN):{3} with linespoints ls 116 title 'N_{{Z<4}}/N', \\\n"
-      "  DATA using ({0} > 0 ? {0} : NaN):(1 - {3}) with linespoints ls 117 title 'N_{{Z≥4}}/N'\n"
+      "plot DATA using ({0} + 1):{2} with linespoints ls 115 title 'N_{{Z=0}}/N', \\\n"
+      "  DATA using ({0} + 1):{3} with linespoints ls 116 title 'N_{{Z<4}}/N', \\\n"
+      "  DATA using ({0} + 1):(1 - {3}) with linespoints ls 117 title 'N_{{Z≥4}}/N'\n"
       "unset multiplot\n",
       col("step"), col("mean_coordination"), col("zero_contact_fraction"), col("rattler_fraction"));
   return f;
