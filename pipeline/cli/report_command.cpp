@@ -13,6 +13,7 @@
 #include "pipeline/report/report_figures.h"
 #include "pipeline/report/report_source.h"
 #include "pipeline/report/report_writer.h"
+#include "pipeline/results_database.h"
 #include "pipeline/workspace.h"
 
 namespace fs = std::filesystem;
@@ -61,11 +62,18 @@ int report(const ReportArguments& args) {
   }
   report::ReportSource source(store_dir, campaign);
   const auto figures = report::report_figures(source, args.scenes);
+  std::string components, swept;
+  for (const auto& name : source.components()) components += (components.empty() ? "" : ", ") + name;
+  for (const auto& path : source.swept_paths()) swept += (swept.empty() ? "" : ", ") + path;
+  const std::string campaign_summary = fmt::format(
+      "{} active scenes; components in recipe order (the colours of every figure): {}; swept: {}. "
+      "Drawn by ppipe report on {} from the store {}, which it did not change.",
+      source.scenes().size(), components, swept.empty() ? "nothing" : swept,
+      pipeline::utc_now_iso8601(), store_dir.string());
   report::GnuplotProgram gnuplot;
   const auto summary = report::write_report(
-      figures, source.components().size(),
-      fmt::format("ppipe report: campaign {} ({})", source.campaign(), store_dir.string()),
-      args.output, gnuplot);
+      figures, source.components().size(), "ppipe report: campaign " + source.campaign(),
+      campaign_summary, args.output, gnuplot);
   std::printf("ppipe report: %zu figures drawn, %zu not computed: %s\n", summary.drawn,
               summary.not_computed, (fs::path(args.output) / "index.html").c_str());
   return kExitOk;

@@ -4,6 +4,7 @@
 // carries the output to add instead of numbers.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "pipeline/report/report_source.h"
@@ -33,6 +34,11 @@ struct Figure {
   // Not empty: the campaign did not compute the data; the page says "not
   // computed: add OUTPUT to outputs".
   std::string missing_output;
+  // Not empty: why the data are missing although the output was asked for
+  // (a failed stage, say); the page says "not computed: REASON" instead.
+  std::string missing_reason;
+  // The scene a per-scene figure shows (0: a campaign figure).
+  std::int64_t scene_id = 0;
 
   bool computed() const { return missing_output.empty(); }
 };

@@ -53,7 +53,7 @@ std::string per_component_clauses(const std::vector<std::string>& components, co
 std::string component_tics(const std::vector<std::string>& components) {
   std::string tics = "(";
   for (std::size_t k = 0; k < components.size(); ++k) {
-    tics += fmt::format("{}\"{}\" {}", k ? ", " : "", components[k], k);
+    tics += fmt::format("{}{} {}", k ? ", " : "", gp_string(components[k]), k);
   }
   return tics + ")";
 }

@@ -63,11 +63,13 @@ std::string figure_html(const Figure& figure) {
 
 }  // namespace
 
-std::string html_page(const std::vector<Figure>& figures, const std::string& heading) {
+std::string html_page(const std::vector<Figure>& figures, const std::string& heading,
+                      const std::string& summary) {
   std::string page = fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<title>{0}</title>\n<style>{1}</style>\n</head>\n<body>\n<h1>{0}</h1>\n",
       html_escape(heading), kStyle);
+  if (!summary.empty()) page += "<p>" + html_escape(summary) + "</p>\n";
   // Groups in the order their first figure comes.
   std::vector<std::string> groups;
   for (const auto& figure : figures) {
@@ -88,10 +90,12 @@ std::string html_page(const std::vector<Figure>& figures, const std::string& hea
       if (figure.computed()) {
         page += figure_html(figure);
       } else {
-        missing += fmt::format(
-            "<li class=\"not-computed\">{} (thesis {}): not computed: add {} to outputs</li>\n",
-            html_escape(figure.title), html_escape(figure.thesis_figures),
-            html_escape(figure.missing_output));
+        const std::string why = figure.missing_reason.empty()
+                                    ? "add " + figure.missing_output + " to outputs"
+                                    : figure.missing_reason;
+        missing += fmt::format("<li class=\"not-computed\">{} (thesis {}): not computed: {}</li>\n",
+                               html_escape(figure.title), html_escape(figure.thesis_figures),
+                               html_escape(why));
       }
     }
     if (!missing.empty()) page += "<ul class=\"missing\">\n" + missing + "</ul>\n";

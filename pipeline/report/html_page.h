@@ -12,7 +12,9 @@
 
 namespace ppipe::report {
 
-std::string html_page(const std::vector<Figure>& figures, const std::string& heading);
+// `summary` is a paragraph under the heading (the campaign in a sentence).
+std::string html_page(const std::vector<Figure>& figures, const std::string& heading,
+                      const std::string& summary = "");
 
 std::string html_escape(const std::string& text);
 

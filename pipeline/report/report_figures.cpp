@@ -8,6 +8,34 @@
 
 namespace ppipe::report {
 
+namespace {
+
+// A figure's stage that the campaign planned (it has stage runs) but that
+// did not give data: say how it stands rather than "add it to outputs".
+void explain_missing(ReportSource& source, std::vector<Figure>& figures) {
+  for (Figure& figure : figures) {
+    if (figure.computed() || !figure.missing_reason.empty()) continue;
+    const std::string scenes =
+        figure.scene_id ? fmt::format("r.scene_id = {}", figure.scene_id)
+                        : fmt::format("s.campaign_id = {} AND s.active = 1", source.campaign_id());
+    const Table states = source.query(fmt::format(
+        "SELECT r.status, COUNT(*) FROM stage_runs r JOIN scenes s USING (scene_id) WHERE {} AND "
+        "r.stage = {} GROUP BY r.status ORDER BY r.status",
+        scenes, sql_literal(figure.missing_output)));
+    std::string counts;
+    for (const auto& row : states.rows) {
+      counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", cli::value_text(row[1]),
+                            cli::value_text(row[0]));
+    }
+    if (counts.empty()) continue;  // never planned: add it to the outputs
+    figure.missing_reason = fmt::format(
+        "stage {} has no result for {} ({}; see ppipe status)", figure.missing_output,
+        figure.scene_id ? fmt::format("scene {}", figure.scene_id) : std::string("the campaign"), counts);
+  }
+}
+
+}  // namespace
+
 std::vector<Figure> report_figures(ReportSource& source, const std::vector<std::int64_t>& scene_ids) {
   std::vector<const SceneInfo*> scenes;
   for (const std::int64_t id : scene_ids) {
@@ -25,10 +53,12 @@ std::vector<Figure> report_figures(ReportSource& source, const std::vector<std::
     for (auto& figure : more) figures.push_back(std::move(figure));
   };
   for (const SceneInfo* scene : scenes) {
+    const std::size_t first = figures.size();
     add(sample_figures(source, *scene));
     add(run_figures(source, *scene));
     add(contact_figures(source, *scene));
     add(structure_figures(source, *scene));
+    for (std::size_t i = first; i < figures.size(); ++i) figures[i].scene_id = scene->id;
   }
   // The master curves of every scene of the campaign: whether they collapse
   // is the question (Sec. 2.5.1).
@@ -38,6 +68,7 @@ std::vector<Figure> report_figures(ReportSource& source, const std::vector<std::
   add(sweep_figures(source));
   add(variability_figures(source));
   add(lmpm_fit_figures(source));
+  explain_missing(source, figures);
   return figures;
 }
 

@@ -54,8 +54,8 @@ std::string figure_script(const Figure& figure, std::size_t components) {
 }
 
 ReportSummary write_report(const std::vector<Figure>& figures, std::size_t components,
-                           const std::string& heading, const fs::path& folder,
-                           PlotProgram& program) {
+                           const std::string& heading, const std::string& campaign_summary,
+                           const fs::path& folder, PlotProgram& program) {
   fs::create_directories(folder);
   ReportSummary summary;
   for (const Figure& figure : figures) {
@@ -69,7 +69,7 @@ ReportSummary write_report(const std::vector<Figure>& figures, std::size_t compo
     program.run(script, folder);
     summary.drawn++;
   }
-  write_text(folder / "index.html", html_page(figures, heading));
+  write_text(folder / "index.html", html_page(figures, heading, campaign_summary));
   return summary;
 }
 

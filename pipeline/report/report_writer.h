@@ -19,10 +19,11 @@ struct ReportSummary {
   std::size_t not_computed = 0;
 };
 
-// `heading` names the campaign and the store on the page.
+// `heading` names the campaign on the page, `campaign_summary` says what
+// it is (scenes, components, swept parameters) under it.
 ReportSummary write_report(const std::vector<Figure>& figures, std::size_t components,
-                           const std::string& heading, const std::filesystem::path& folder,
-                           PlotProgram& program);
+                           const std::string& heading, const std::string& campaign_summary,
+                           const std::filesystem::path& folder, PlotProgram& program);
 
 // The gnuplot script of a figure, writing NAME.png and NAME.svg from NAME.csv.
 std::string figure_script(const Figure& figure, std::size_t components);

@@ -164,8 +164,8 @@ Figure relative_overlaps(ReportSource& source, const SceneInfo& scene, const std
   f.artifact_source = artifact_text(source, scene.id, stage,
                                     "contacts/overlap, contacts/pairs, particles/diameters");
   if (relative.empty()) {
-    f.description = "The packing has no overlapping contact.";
-    f.missing_output = stage + " (it has no contacts)";
+    f.missing_output = stage;
+    f.missing_reason = "the packing of stage " + stage + " has no overlapping contact";
     return f;
   }
   const double lo = *std::min_element(relative.begin(), relative.end());
@@ -239,7 +239,11 @@ Figure overlap_against_radius(ReportSource& source, const SceneInfo& scene, cons
   f.artifact_source = artifact_text(source, scene.id, stage,
                                     "contacts/overlap, contacts/pairs, particles/diameters; "
                                     "particles/components of particles.h5 beside it");
-  if (relative.empty()) return not_computed(f.name, f.group, f.title, f.thesis_figures, stage);
+  if (relative.empty()) {
+    f.missing_output = stage;
+    f.missing_reason = "the packing of stage " + stage + " has no overlapping contact";
+    return f;
+  }
   f.data = numeric_table({"particle", "component", "radius", "relative_overlap"},
                          {particle, component, radius, relative});
   f.description = fmt::format(
