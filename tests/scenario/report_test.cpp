@@ -127,7 +127,9 @@ TEST_F(ReportTest, MasterCurveCsvIsTheTableOfEveryScene) {
 TEST_F(ReportTest, SweepCsvIsTheEnsembleMeans) {
   // Only the columns a reader checks by hand: value, quantity, mean, interval.
   const std::string direct = query_csv(
-      store(), "SELECT json_extract(point, '$.\"sampling.target_n\"') AS swept_value, 1 AS series, "
+      store(), "SELECT json_extract(point, '$.\"sampling.target_n\"') AS swept_value, "
+               "CASE json_extract(point, '$.\"sampling.target_n\"') WHEN 30 THEN 1 ELSE 2 END AS value_index, "
+               "1 AS series, "
                "'{}' AS other_swept, source, quantity, replicates, excluded, mean, mean_ci_low, "
                "mean_ci_high, std FROM ensemble_stats WHERE component IS NULL AND "
                "(source, quantity) IN (VALUES ('packing', 'phi'), ('packing', 'z'), ('packing', 'z_nr'), "
