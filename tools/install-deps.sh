@@ -12,7 +12,12 @@ packages=(
   nlohmann-json3-dev libxxhash-dev libeigen3-dev libboost-dev
   # The Slurm tests start a real single-node Slurm (tools/local-slurm/).
   slurmctld slurmd slurm-client munge
+  gnuplot-nox fonts-dejavu-core chromium libxml2-dev
 )
+# ppipe report (docs/report.md): gnuplot-nox draws the figures (its
+# pngcairo and svg terminals need no X server), in DejaVu Sans; the tests
+# parse the SVGs with libxml2 and load the page in headless Chromium.
+
 # The fuzz target of the recipe reader needs clang and its libFuzzer
 # (tools/bench/fuzz_recipe.sh); the rest of the project builds with gcc.
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libfuzzer-14-dev); fi
