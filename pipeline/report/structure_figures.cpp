@@ -47,7 +47,10 @@ Figure local_packing_histogram(ReportSource& source, const SceneInfo& scene) {
 // the 10th and 90th percentiles of the local concentration over the bulk
 // concentration against the sampling radius; right: the COV of the
 // concentric shells with Stange's (Eq. 2.26) and Hilden's (Eq. 2.29)
-// estimates, the value at r = L (the largest radius) marked.
+// estimates, the value at r = L (the largest radius) marked. Beside the
+// concentration's COV (the thesis's curve) the volume fraction's: Stange
+// describes the fraction at fixed phi, Hilden the concentration
+// (docs/content-uniformity.md, "Which measured COV each model predicts").
 Figure uniformity_curves(ReportSource& source, const SceneInfo& scene) {
   Figure f;
   f.name = fmt::format("scene-{}-content-uniformity", scene.id);
@@ -57,7 +60,8 @@ Figure uniformity_curves(ReportSource& source, const SceneInfo& scene) {
   f.shows = scene_shows(scene);
   f.sql = fmt::format(
       "SELECT component, name, shell, radius, bulk_concentration, mean_concentration, "
-      "p10_concentration, p90_concentration, cov, stange_cov, hilden_cov FROM uniformity_curve "
+      "p10_concentration, p90_concentration, cov, fraction_cov, stange_cov, hilden_cov "
+      "FROM uniformity_curve "
       "WHERE scene_id = {} ORDER BY component, shell",
       scene.id);
   f.data = source.query(f.sql);
@@ -72,8 +76,9 @@ Figure uniformity_curves(ReportSource& source, const SceneInfo& scene) {
   f.description =
       "Per component, left: mean (blue) and 10th/90th percentiles (red) of the local concentration "
       "in sampling spheres of radius r, over the bulk concentration (black); right: the COV of the "
-      "concentric shells (red) with the estimates of Stange (Eq. 2.26, black) and Hilden "
-      "(Eq. 2.29, blue), log scale; the dashed lines mark r = L, the largest radius, and the "
+      "concentric shells' concentration (red, the thesis's curve; Hilden's Eq. 2.29, blue, "
+      "estimates it) and of their volume fraction (red, dashed; Stange's Eq. 2.26, black, "
+      "estimates it), log scale; the dotted lines mark r = L, the largest radius, and the "
       "shells' and Stange's COV there. Lengths in smallest diameters d_min.";
   f.width_px = 1100;
   f.height_px = 70 + 330 * static_cast<int>(names.size());
@@ -111,16 +116,17 @@ Figure uniformity_curves(ReportSource& source, const SceneInfo& scene) {
       }
     }
     plot += fmt::format(
-        "set title {0}\nset ylabel 'COV of the concentration'\nset logscale y\n"
+        "set title {0}\nset ylabel 'COV'\nset logscale y\n"
         "set format y '10^{{%L}}'\n{1}"
         "plot DATA using {2}:({3} && {4} > 0 ? {4} : NaN) with lines ls 103 title 'concentric shells', \\\n"
+        "  DATA using {2}:({3} && {9} > 0 ? {9} : NaN) with lines ls 103 dt 2 title 'concentric shells, volume fraction', \\\n"
         "  DATA using {2}:({3} && {5} > 0 ? {5} : NaN) with lines ls 112 title 'Stange', \\\n"
         "  DATA using {2}:({3} && {6} > 0 ? {6} : NaN) with lines ls 113 title 'Hilden', \\\n"
         "  NaN with lines ls 114 title {7}, NaN with lines ls 111 title {8}\n",
         gp_string(fmt::format("{}: COV, r = L = {:.3g} d_{{min}}", names[k], L)), marks,
         col("radius"), only, col("cov"), col("stange_cov"), col("hilden_cov"),
         gp_string(fmt::format("shells at r = L: {:.3g}", cov_L)),
-        gp_string(fmt::format("Stange at r = L: {:.3g}", stange_L)));
+        gp_string(fmt::format("Stange at r = L: {:.3g}", stange_L)), col("fraction_cov"));
   }
   f.plot = plot + "unset multiplot\n";
   return f;

@@ -41,7 +41,7 @@ const std::map<std::string, std::vector<std::string>> kFigures = {
     {"scene-1-relative-overlap-radius", {"particle radius r", "largest relative overlap", "API", "filler"}},
     {"scene-1-coordination-matrix", {"particles of component i", "contacts with particles of component j", "API", "filler"}},
     {"scene-1-contact-numbers", {"contact number z", "share of the component's particles", "API", "filler"}},
-    {"scene-1-content-uniformity", {"sampling radius r", "concentration / bulk", "COV of the concentration", "Stange", "Hilden", "concentric shells"}},
+    {"scene-1-content-uniformity", {"sampling radius r", "concentration / bulk", "COV", "Stange", "Hilden", "concentric shells", "concentric shells, volume fraction"}},
     {"scene-1-local-packing", {"local packing fraction", "share of particles", "all", "API", "filler"}},
     {"campaign-master-curve", {"normalised area A", "normalised volume A", "specific volume e", "scene 1", "scene 6"}},
     {"campaign-sweep-sampling-target-n", {"sampling.target_n (particles)", "packing fraction", "coordination number Z", "LMPM, size bins"}},
@@ -107,7 +107,8 @@ TEST_F(ReportTest, UniformityCsvIsTheTable) {
   EXPECT_EQ(csv("scene-1-content-uniformity"),
             query_csv(store(), "SELECT component, name, shell, radius, bulk_concentration, "
                                "mean_concentration, p10_concentration, p90_concentration, cov, "
-                               "stange_cov, hilden_cov FROM uniformity_curve WHERE scene_id = 1 "
+                               "fraction_cov, stange_cov, hilden_cov FROM uniformity_curve "
+                               "WHERE scene_id = 1 "
                                "ORDER BY component, shell"));
 }
 
