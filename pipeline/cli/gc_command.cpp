@@ -15,6 +15,7 @@
 #include "pipeline/campaign_manifest.h"
 #include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
+#include "pipeline/slurm/slurm_job_record.h"
 #include "pipeline/workspace.h"
 #include "store/file_lock.h"
 
@@ -150,6 +151,9 @@ int collect_garbage(const GcArguments& args) {
   // Staging folders of keys nobody wants any more (and nobody holds).
   for (const auto& key : workspace.store->list_staging()) {
     if (referenced.count(key)) continue;
+    // A Slurm job may still run in it (its orchestrator killed): the record
+    // is what a rerun re-attaches by, so the folder stays.
+    if (fs::exists(workspace.store->staging_dir(key) / pipeline::kSlurmRecordFile)) continue;
     store::FileLock lock = store::FileLock::try_acquire(workspace.store->lock_file(key));
     if (!lock.locked()) continue;
     workspace.store->discard_staging(key);

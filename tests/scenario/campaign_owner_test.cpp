@@ -106,5 +106,24 @@ TEST(GcConfirmation, NothingIsRemovedWithoutYes) {
   EXPECT_EQ(object_count(store), objects - 2);
 }
 
+// A staging folder with a Slurm job record may have a job still running in
+// it after its orchestrator was killed: gc keeps it; an unreferenced one
+// without a record goes.
+TEST(GcConfirmation, StagingWithASlurmRecordIsKept) {
+  TempDir dir;
+  const auto recipe = write_recipe(dir, small_recipe(1, 100));
+  ASSERT_EQ(ppipe({"run", recipe.string()}).exit_code, 0);
+  const fs::path store = dir / ".ppipe";
+  const fs::path with_record = store / "staging" / "0123456789abcdef0123456789abcdef";
+  const fs::path without = store / "staging" / "fedcba9876543210fedcba9876543210";
+  fs::create_directories(with_record);
+  fs::create_directories(without);
+  std::ofstream(with_record / "slurm-job.json") << "{}";
+  const auto gc = ppipe({"gc", "--store", store.string(), "--yes"});
+  EXPECT_EQ(gc.exit_code, 0) << gc.err;
+  EXPECT_TRUE(fs::exists(with_record / "slurm-job.json"));
+  EXPECT_FALSE(fs::exists(without));
+}
+
 }  // namespace
 }  // namespace ppipe::testing
