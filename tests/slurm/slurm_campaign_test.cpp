@@ -117,13 +117,18 @@ class LocalSlurm : public ::testing::Environment {
   // campaign's job too), and waited for by the last test.
   void start_time_limit_campaign() {
     if (time_limit_pid > 0) return;
-    // About two minutes of compression on a loaded 2-core machine: past
-    // the limit, which Slurm enforces 60-90 s after the start, then
-    // resumed from the latest of its checkpoints. On a machine that
-    // compresses N = 2000 in under 90 s the first attempt ends in time, and
-    // the test says there was no TIMEOUT: give it a larger N there.
+    // Past the limit, which Slurm enforces 60-90 s after the start, then
+    // resumed from the latest of its checkpoints. The fast protocol at
+    // N = 2000 took 55 s on one free core of the 2-core test machine, in
+    // time for the limit; with a timestep three times shorter (T = 15) it
+    // takes about three times as many steps, well past 90 s on such a
+    // machine, and the retries (3, each with twice the time) let the
+    // resumed run finish. On a machine three times faster the first
+    // attempt may end in time, and the test says there was no TIMEOUT:
+    // shorten the timestep further there.
     const std::string text = fault_recipe(
-        "slurm-time-limit", 2000, 1, "{protocol: fast, checkpoint_interval: 10000}",
+        "slurm-time-limit", 2000, 1,
+        "{protocol: fast, timestep_fraction: 15, checkpoint_interval: 10000}",
         "  retries: 3\n  stages:\n    compress: {time_minutes: 1}\n");
     time_limit_recipe = write_recipe(limit_dir, text);
     time_limit_pid = start_process({kPpipe, "run", time_limit_recipe.string()},
