@@ -206,6 +206,13 @@ TEST(DriverRun, TooLargeTimestepIsPhysicallyInvalid) {
   } catch (const stages::StageFailure& failure) {
     RecordProperty("message", failure.what());
     EXPECT_TRUE(failure.physically_invalid()) << failure.what();
+    // The kinetic-energy halt fires (fix halt, within the first chunk: at
+    // step 180 of 5000 on this scene), before any check could see the
+    // overlaps; the overlap or non-finite guards firing instead would mean
+    // the halt no longer stops an exploding run early.
+    const std::string message = failure.what();
+    EXPECT_NE(message.find("simulation unstable at step"), std::string::npos) << message;
+    EXPECT_NE(message.find("the kinetic energy reached"), std::string::npos) << message;
   }
   EXPECT_FALSE(fs::exists(dir / kRunFileName));
 }
