@@ -14,14 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::size_t object_count(const fs::path& store) {
-  std::size_t n = 0;
-  for (const auto& fan : fs::directory_iterator(store / "objects")) {
-    n += std::distance(fs::directory_iterator(fan.path()), fs::directory_iterator());
-  }
-  return n;
-}
-
 // Every regular file below `root` by its bytes.
 std::map<std::string, std::string> file_bytes(const fs::path& root) {
   std::map<std::string, std::string> files;

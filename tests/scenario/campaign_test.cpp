@@ -14,18 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::size_t object_count(const fs::path& store) {
-  std::size_t n = 0;
-  if (!fs::exists(store / "objects")) return 0;
-  for (const auto& fan : fs::directory_iterator(store / "objects")) {
-    for (const auto& object : fs::directory_iterator(fan.path())) {
-      (void)object;
-      ++n;
-    }
-  }
-  return n;
-}
-
 bool process_alive(pid_t pid) { return ::kill(pid, 0) == 0; }
 
 // Workers are started by the orchestrator; their command line names the

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <string>
 #include <vector>
@@ -29,6 +30,18 @@ inline std::string small_recipe(int replicates, int particles, const std::string
          "  replicates: " + std::to_string(replicates) + "\n"
          "  grid:\n"
          "    components.small.mean_um: [4, 5]\n";
+}
+
+// The number of objects published in the store (0 before it has any).
+inline std::size_t object_count(const std::filesystem::path& store) {
+  namespace fs = std::filesystem;
+  std::size_t n = 0;
+  if (!fs::exists(store / "objects")) return 0;
+  for (const auto& fan : fs::directory_iterator(store / "objects")) {
+    n += static_cast<std::size_t>(
+        std::distance(fs::directory_iterator(fan.path()), fs::directory_iterator()));
+  }
+  return n;
 }
 
 inline std::filesystem::path write_recipe(const TempDir& dir, const std::string& text,

@@ -18,14 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::size_t object_count(const fs::path& store) {
-  std::size_t n = 0;
-  for (const auto& fan : fs::directory_iterator(store / "objects")) {
-    n += std::distance(fs::directory_iterator(fan.path()), fs::directory_iterator());
-  }
-  return n;
-}
-
 std::string text_of(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
