@@ -85,7 +85,9 @@ int status(const StatusArguments& args) {
   table.rows.push_back({std::string("campaign"), total.done, total.cached, total.failed,
                         total.skipped, total.pending});
   print_table(stdout, table, TableFormat::Aligned);
-  return kExitOk;
+  // A script that watches a campaign learns of a failure from the exit code,
+  // as from `ppipe run`'s (the failed column counts physically invalid too).
+  return total.failed > 0 ? kExitStageFailed : kExitOk;
 }
 
 }  // namespace

@@ -103,6 +103,20 @@ TEST(Cli, StatusCountsDoneAndPending) {
       << status.out;
 }
 
+// A placement that cannot be done (phi0 = 0.6 for this blend) fails fast:
+// status says so in its exit code, as run does.
+TEST(Cli, StatusExitsOneWhenAStageFailed) {
+  TempDir dir;
+  const auto recipe = write_recipe(dir, small_recipe(1, 100, "0.6"));
+  ASSERT_EQ(ppipe({"run", recipe.string(), "-k"}).exit_code, 1);
+  const auto failed = ppipe({"status", recipe.string()});
+  EXPECT_EQ(failed.exit_code, 1) << failed.out << failed.err;
+  EXPECT_NE(failed.out.find("place        0       0       2"), std::string::npos) << failed.out;
+  write_recipe(dir, small_recipe(1, 100));  // a placement that works
+  ASSERT_EQ(ppipe({"run", recipe.string()}).exit_code, 0);
+  EXPECT_EQ(ppipe({"status", recipe.string()}).exit_code, 0);
+}
+
 TEST(Cli, MissingDatabaseIsRebuiltFromTheStore) {
   TempDir dir;
   const auto recipe = write_recipe(dir, small_recipe(2, 100));
