@@ -32,19 +32,31 @@ const char* const kCurveColumns[] = {"mean_concentration", "p10_concentration",
 constexpr int kCurveColumnCount = 10;
 enum CurveColumn { kCov = 4, kStange = 5, kHilden = 6, kFractionCov = 9 };
 
+// The solid volume of all components in each point's sphere of radius R_j,
+// [j * points + m].
+std::vector<double> solid_in_spheres(const geometry::ShellSamples& samples, std::size_t points,
+                                     std::size_t shells, std::size_t component_count) {
+  std::vector<double> solid(shells * points, 0.0);
+  for (std::size_t j = 0; j < shells; ++j) {
+    for (std::size_t m = 0; m < points; ++m) {
+      for (std::size_t c = 0; c < component_count; ++c) solid[j * points + m] += samples.at(m, j, c);
+    }
+  }
+  return solid;
+}
+
 // The volume fraction of component k in each point's sphere of radius R_j:
 // V_k / (sum over components of V in that sphere), the quantity Stange's
 // Eq. 2.25 describes (at fixed phi). A point whose sphere holds no solid has
 // no fraction and is left out.
-std::vector<double> sphere_fractions(const geometry::ShellSamples& samples, std::size_t points,
-                                     std::size_t shell, std::size_t component,
-                                     std::size_t component_count) {
+std::vector<double> sphere_fractions(const geometry::ShellSamples& samples,
+                                     const std::vector<double>& solid, std::size_t points,
+                                     std::size_t shell, std::size_t component) {
   std::vector<double> fractions;
   fractions.reserve(points);
   for (std::size_t m = 0; m < points; ++m) {
-    double solid = 0.0;
-    for (std::size_t c = 0; c < component_count; ++c) solid += samples.at(m, shell, c);
-    if (solid > 0.0) fractions.push_back(samples.at(m, shell, component) / solid);
+    const double total = solid[shell * points + m];
+    if (total > 0.0) fractions.push_back(samples.at(m, shell, component) / total);
   }
   return fractions;
 }
@@ -189,6 +201,7 @@ StageResult UniformityStage::run(const StageContext& context) const {
   std::vector<double> curve[kCurveColumnCount];
   std::vector<double> bulk(k_count, 0.0);
   std::vector<double> concentration(point_count);
+  const std::vector<double> solid = solid_in_spheres(samples, point_count, shells.count, k_count);
   for (std::size_t k = 0; k < k_count; ++k) {
     const int component = static_cast<int>(k);
     const bool present = moments.components[k].particle_count > 0;
@@ -211,7 +224,7 @@ StageResult UniformityStage::run(const StageContext& context) const {
                                                        moments, component, sample_volume, phi)
                                                  : 0.0;
       const std::vector<double> fractions =
-          sphere_fractions(samples, point_count, j, k, k_count);
+          sphere_fractions(samples, solid, point_count, j, k);
       const double mean_fraction = fractions.empty() ? 0.0 : physics::sample_mean(fractions);
       const double std_fraction =
           fractions.size() < 2 ? 0.0 : physics::sample_standard_deviation(fractions);

@@ -59,6 +59,20 @@ void print_garbage(const std::vector<Garbage>& garbage) {
   }
 }
 
+// Staging folders gc may discard: of keys nobody references, and without a
+// Slurm job record (a job may still run in one after its orchestrator was
+// killed; the record is what a rerun re-attaches by).
+std::vector<std::string> collectable_staging(const store::ContentStore& store,
+                                             const std::set<std::string>& referenced) {
+  std::vector<std::string> keys;
+  for (const auto& key : store.list_staging()) {
+    if (referenced.count(key)) continue;
+    if (fs::exists(store.staging_dir(key) / pipeline::kSlurmRecordFile)) continue;
+    keys.push_back(key);
+  }
+  return keys;
+}
+
 bool confirmed(std::size_t count, std::uintmax_t bytes) {
   std::printf("remove these %zu objects (%.1f MB)? [y/N] ", count,
               static_cast<double>(bytes) / 1e6);
@@ -117,8 +131,8 @@ int collect_garbage(const GcArguments& args) {
   if (args.dry_run) {
     std::printf("would remove %zu unreferenced objects (%.1f MB)\n", garbage.size(),
                 static_cast<double>(bytes) / 1e6);
-    for (const auto& key : workspace.store->list_staging()) {
-      if (!referenced.count(key)) std::printf("would remove staging %s\n", key.c_str());
+    for (const auto& key : collectable_staging(*workspace.store, referenced)) {
+      std::printf("would remove staging %s\n", key.c_str());
     }
     return kExitOk;
   }
@@ -149,11 +163,7 @@ int collect_garbage(const GcArguments& args) {
     bytes += g.bytes;
   }
   // Staging folders of keys nobody wants any more (and nobody holds).
-  for (const auto& key : workspace.store->list_staging()) {
-    if (referenced.count(key)) continue;
-    // A Slurm job may still run in it (its orchestrator killed): the record
-    // is what a rerun re-attaches by, so the folder stays.
-    if (fs::exists(workspace.store->staging_dir(key) / pipeline::kSlurmRecordFile)) continue;
+  for (const auto& key : collectable_staging(*workspace.store, referenced)) {
     store::FileLock lock = store::FileLock::try_acquire(workspace.store->lock_file(key));
     if (!lock.locked()) continue;
     workspace.store->discard_staging(key);

@@ -19,11 +19,7 @@
 #include "stages/physics/lmpm_sample_classes.h"
 #include "stages/registry.h"
 
-namespace {
-
 using namespace ppipe;
-
-}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
