@@ -103,6 +103,10 @@ fast-T10|{protocol: fast, timestep_fraction: 10}|{protocol: fast}
 fast-unstaged|{protocol: fast, precompression_pressure_factor: 1}|{protocol: fast}
 fast-unstaged-T10|{protocol: fast, precompression_pressure_factor: 1, timestep_fraction: 10}|{protocol: fast}
 fast-P3|{protocol: fast, precompression_pressure_factor: 3}|{protocol: fast}
+fast-adhW10k|{protocol: fast}|{protocol: fast, change_window: 10000}
+fast-adhT5|{protocol: fast}|{protocol: fast, timestep_fraction: 5}
+fast-adhT5W10k|{protocol: fast}|{protocol: fast, timestep_fraction: 5, change_window: 10000}
+fast-T3|{protocol: fast, timestep_fraction: 3}|{protocol: fast}
 EOF
 }
 
