@@ -33,6 +33,7 @@ TimeSeriesRow time_series_row(const DriverState& state, const PackingAnalysis& a
   row.max_relative_overlap = a.max_relative_overlap;
   row.contacts = static_cast<double>(a.lists.contacts.size());
   row.bonded_pairs = static_cast<double>(a.lists.near_pairs.size());
+  row.isostatic_excess = static_cast<double>(a.isostatic_excess);
   row.box_h = box_h;
   return row;
 }
@@ -114,9 +115,12 @@ std::string halt_reason(std::int64_t step, double timestep, const GatheredAtoms&
     if (!(d > 0.0)) return where + "atoms were lost (particles moved too far in one step)";
   }
   if (!box_finite || volume > limits.volume_limit) {
-    return where + fmt::format("the cell grew to {:.3g} times its start volume",
+    // The start volume is named: on a resumed run it comes from the time
+    // series, not from the checkpoint's cell, and a reader can check it.
+    return where + fmt::format("the cell grew to {:.3g} times its start volume {:.6g}",
                                box_finite ? volume / limits.initial_volume
-                                          : std::numeric_limits<double>::infinity());
+                                          : std::numeric_limits<double>::infinity(),
+                               limits.initial_volume);
   }
   double kinetic_energy = 0.0;
   for (std::size_t i = 0; i < atoms.size(); ++i) {

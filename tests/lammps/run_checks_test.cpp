@@ -45,7 +45,7 @@ TEST(RunChecks, HaltReasonTellsLostAtomsCellAndSpeedApart) {
   atoms.velocities = {{1.0, 0, 0}, {0, 0, 0}};
   atoms.positions = {{0, 0, 0}, {1, 1, 1}};
   HaltLimits limits{200.0, 100.0, 0.1, 0.1};
-  EXPECT_NE(halt_reason(9, 0.5, atoms, true, 250.0, limits).find("2.5 times its start volume"),
+  EXPECT_NE(halt_reason(9, 0.5, atoms, true, 250.0, limits).find("2.5 times its start volume 100"),
             std::string::npos);
   // KE = 1/2 (pi/6) 1 = 0.2618 above the 0.1 limit.
   EXPECT_NE(halt_reason(9, 0.5, atoms, true, 90.0, limits).find("kinetic energy reached 0.262"),

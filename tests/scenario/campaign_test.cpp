@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
+#include <string>
 #include <thread>
 
 #include "tests/scenario/scenario_support.h"
@@ -100,25 +102,69 @@ TEST(Campaign, ReplacingTheBinaryMidwayDoesNotStopTheCampaign) {
   EXPECT_EQ(object_count(store), 20u);
 }
 
+// The pid of a worker of this store that is stopped by SIGSTOP now (state
+// T in /proc/PID/stat), or -1: one that had already exited (a zombie, or
+// gone) cannot be stopped, and the caller tries the next.
+pid_t stop_a_running_worker(const fs::path& store) {
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(entry.path() / "cmdline");
+    std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (cmdline.find(std::string("worker") + '\0' + store.string()) == std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(name));
+    if (::kill(pid, SIGSTOP) != 0) continue;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      std::ifstream stat(entry.path() / "stat");
+      std::string line;
+      std::getline(stat, line);
+      const auto close = line.rfind(')');
+      if (close == std::string::npos || close + 2 >= line.size()) break;  // gone
+      const char state = line[close + 2];
+      if (state == 'T') return pid;
+      if (state == 'Z' || state == 'X') break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+  return -1;
+}
+
+// Ctrl-C while a stage runs, made deterministic: the running worker is
+// held stopped (SIGSTOP) before the interrupt, so with one slot the
+// campaign cannot finish first; it is let go only once the orchestrator
+// has had the interrupt, and then receives the orchestrator's SIGTERM.
 TEST(Campaign, InterruptStopsAndResumes) {
   TempDir dir;
-  const auto recipe = write_recipe(dir, small_recipe(5, 40000));
+  const auto recipe = write_recipe(dir, small_recipe(5, 40000));  // 20 stages
   const fs::path store = dir / ".ppipe";
   const pid_t pid = start_process({kPpipe, "run", "-j", "1", recipe.string()}, dir / "out",
                                   dir / "err");
+  pid_t worker = -1;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (object_count(store) < 2 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  while (worker < 0 && std::chrono::steady_clock::now() < deadline && process_alive(pid)) {
+    if (object_count(store) >= 2) worker = stop_a_running_worker(store);
   }
+  ASSERT_GT(worker, 0) << "no running worker could be held";
+  const std::size_t published = object_count(store);
+  ASSERT_LT(published, 20u);
   ::kill(pid, SIGINT);
+  // The orchestrator notices within its 10 ms poll and sends SIGTERM to
+  // the worker, which is delivered when the worker continues.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ::kill(worker, SIGCONT);
   const auto stopped = wait_process(pid, dir / "out", dir / "err");
-  if (stopped.exit_code == 0) GTEST_SKIP() << "finished before the interrupt arrived";
   EXPECT_EQ(stopped.exit_code, 130) << stopped.out << stopped.err;
   EXPECT_NE(stopped.out.find("interrupted: run the same command again to resume"),
             std::string::npos) << stopped.out;
   EXPECT_EQ(workers_running(store), 0);
+  const auto interrupted =
+      ppipe({"query", "--store", store.string(), "--csv",
+             "SELECT COUNT(*) AS n FROM stage_runs WHERE status = 'interrupted'"});
+  EXPECT_EQ(interrupted.out, "n\n1\n") << interrupted.out << interrupted.err;
+  const std::size_t kept = object_count(store);
   const auto resumed = ppipe({"run", recipe.string()});
   EXPECT_EQ(resumed.exit_code, 0);
+  EXPECT_EQ(stages_ran(resumed.out), static_cast<int>(20 - kept)) << resumed.out;
   EXPECT_EQ(object_count(store), 20u);
 }
 

@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "tests/scenario/scenario_support.h"
+#include "tests/support/skip_policy.h"
 
 namespace ppipe::testing {
 namespace {
@@ -144,7 +145,7 @@ TEST(Cli, GcRemovesWhatNoCampaignReferences) {
 }
 
 TEST(Cli, ExportedDataFileIsReadByLammps) {
-  if (!fs::exists("/usr/bin/lmp")) GTEST_SKIP() << "no lmp";
+  if (!fs::exists("/usr/bin/lmp")) PPIPE_SKIP_OR_FAIL("no /usr/bin/lmp (Debian package lammps)");
   TempDir dir;
   const auto recipe = write_recipe(dir, small_recipe(1, 150));
   ASSERT_EQ(ppipe({"run", recipe.string()}).exit_code, 0);

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "tests/scenario/scenario_support.h"
+#include "tests/support/skip_policy.h"
 
 namespace ppipe::testing {
 namespace {
@@ -120,7 +121,7 @@ TEST_F(ExportTarget, DanglingLinkIsRefused) {
 // Device nodes of our own (mknod needs root), so that a broken export
 // replaces a node in the test's folder, never one in /dev.
 TEST_F(ExportTarget, CharacterDevicesAreWrittenAndStayDevices) {
-  if (::geteuid() != 0) GTEST_SKIP() << "mknod needs root";
+  if (::geteuid() != 0) PPIPE_SKIP_OR_FAIL("mknod needs root");
   const fs::path null_device = dir_ / "null";
   const fs::path full_device = dir_ / "full";
   ASSERT_EQ(::mknod(null_device.c_str(), S_IFCHR | 0666, makedev(1, 3)), 0);

@@ -12,6 +12,7 @@
 
 #include "store/file_lock.h"
 #include "tests/scenario/scenario_support.h"
+#include "tests/support/skip_policy.h"
 
 namespace ppipe::testing {
 namespace {
@@ -233,7 +234,7 @@ TEST(StoreSafety, StagingFolderThatIsALinkFailsThatStageOnly) {
 // the next run, before any stage could start it.
 TEST(StoreSafety, NextRunRepinsAGoodDriver) {
   const fs::path built = fs::path(kPpipe).parent_path() / "ppipe-lammps";
-  if (!fs::exists(built)) GTEST_SKIP() << "no ppipe-lammps built";
+  if (!fs::exists(built)) PPIPE_SKIP_OR_FAIL("no ppipe-lammps built beside ppipe");
   TempDir dir;
   std::string text = small_recipe(1, 100);
   const auto recipe = write_recipe(dir, text);

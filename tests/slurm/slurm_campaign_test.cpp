@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "tests/scenario/scenario_support.h"
+#include "tests/support/skip_policy.h"
 
 namespace ppipe::testing {
 namespace {
@@ -149,7 +150,7 @@ LocalSlurm* cluster = static_cast<LocalSlurm*>(::testing::AddGlobalTestEnvironme
 #define REQUIRE_LOCAL_SLURM()                                             \
   do {                                                                    \
     if (cluster->failed_to_start) FAIL() << cluster->reason;              \
-    if (!cluster->up) GTEST_SKIP() << "Slurm tests skipped: " << cluster->reason; \
+    if (!cluster->up) PPIPE_SKIP_OR_FAIL("Slurm tests skipped: " + cluster->reason); \
   } while (0)
 
 struct QueuedTask {

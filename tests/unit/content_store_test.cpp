@@ -1,9 +1,12 @@
 // The store: whole objects or none, corruption detected, never reused.
 #include <gtest/gtest.h>
 #include <sys/mount.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 
@@ -209,26 +212,47 @@ TEST(AtomicFile, ReplacesWholeOrNotAtAll) {
   }
 }
 
-// A full disk: a small tmpfs, where mounting one is allowed (root in a
-// sandbox that permits it); skipped elsewhere.
-TEST(AtomicFile, FullDiskLeavesTheOldContent) {
-  TempDir dir;
-  const fs::path mount_point = dir / "small";
-  fs::create_directories(mount_point);
-  if (::mount("tmpfs", mount_point.c_str(), "tmpfs", 0, "size=64k") != 0) {
-    GTEST_SKIP() << "cannot mount a small tmpfs here";
-  }
-  const fs::path target = mount_point / "file.txt";
-  write_file_atomic(target, "old");
+// What a full disk must leave: the old content, and no temporary file.
+void expect_refused_write_keeps_the_old_content(const fs::path& folder) {
+  const fs::path target = folder / "file.txt";
   EXPECT_THROW(write_file_atomic(target, std::string(1 << 20, 'z')), std::runtime_error);
   EXPECT_EQ(read_file(target), "old");
   std::size_t files = 0;
-  for (const auto& entry : fs::directory_iterator(mount_point)) {
+  for (const auto& entry : fs::directory_iterator(folder)) {
     (void)entry;
     ++files;
   }
   EXPECT_EQ(files, 1u);
-  ::umount(mount_point.c_str());
+}
+
+// A full disk. Where a 64 KiB tmpfs can be mounted (a sandbox that allows
+// it), the real ENOSPC; everywhere, a write past RLIMIT_FSIZE, which fails
+// with EFBIG (SIGXFSZ ignored) in the middle of the temporary file exactly
+// as one past a full disk does.
+TEST(AtomicFile, FullDiskLeavesTheOldContent) {
+  TempDir dir;
+  const fs::path mount_point = dir / "small";
+  fs::create_directories(mount_point);
+  if (::mount("tmpfs", mount_point.c_str(), "tmpfs", 0, "size=64k") == 0) {
+    write_file_atomic(mount_point / "file.txt", "old");
+    expect_refused_write_keeps_the_old_content(mount_point);
+    ::umount(mount_point.c_str());
+  } else {
+    std::printf("no tmpfs can be mounted here: the file-size limit only\n");
+  }
+
+  const fs::path limited = dir / "limited";
+  fs::create_directories(limited);
+  write_file_atomic(limited / "file.txt", "old");
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  rlimit small = saved;
+  small.rlim_cur = 64 * 1024;
+  auto* previous = std::signal(SIGXFSZ, SIG_IGN);
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  expect_refused_write_keeps_the_old_content(limited);
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous);
 }
 
 }  // namespace
