@@ -1,7 +1,9 @@
 cmake_minimum_required(VERSION 3.20)
 project(ppipe VERSION 0.1.0 LANGUAGES C CXX)
 
-set(CMAKE_CXX_STANDARD 17)
+# C++20: designated initializers for the parameter tables (stages/stage.h,
+# ParamSpec), std::erase_if.
+set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -46,6 +48,8 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(SQLite3 REQUIRED)
 # Boost.Math (header-only, Debian libboost-dev): distributions, special functions.
 find_package(Boost 1.74 REQUIRED)
+# Eigen (header-only, Debian libeigen3-dev): the least-squares fits.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_package(LAMMPS CONFIG REQUIRED)

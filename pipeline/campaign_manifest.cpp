@@ -50,7 +50,9 @@ std::filesystem::path campaign_manifest_file(const std::filesystem::path& store_
   // The campaign name is free text; the file name must not be.
   std::string file_name;
   for (char c : campaign) file_name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  file_name += "-" + store::digest_hex(campaign).substr(0, 8) + ".json";
+  file_name += '-';
+  file_name += store::digest_hex(campaign).substr(0, 8);
+  file_name += ".json";
   return store_dir / "campaigns" / file_name;
 }
 

@@ -53,7 +53,7 @@ class ExecutionLoader {
     check_keys(node, kExecutionKeys, "'execution'");
     SlurmSettings& slurm = settings.slurm;
     if (const YAML::Node value = node["executor"]) {
-      ParamSpec spec{"executor", ParamType::String, "local"};
+      ParamSpec spec{.name = "executor", .type = ParamType::String, .default_value = "local"};
       spec.choices = {"local", "slurm"};
       settings.executor =
           *executor_kind_from_name(
@@ -65,8 +65,9 @@ class ExecutionLoader {
     for (const auto& [key, target] : names) {
       const YAML::Node value = node[key];
       if (!value) continue;
-      *target = convert_value(value, {key, ParamType::String, ""}, std::string("execution.") + key,
-                              file_).get<std::string>();
+      const ParamSpec spec{.name = key, .type = ParamType::String, .default_value = ""};
+      *target =
+          convert_value(value, spec, std::string("execution.") + key, file_).get<std::string>();
       check_slurm_name(*target, key, at(value));
     }
     if (const YAML::Node list = node["sbatch_options"]) load_sbatch_options(list, slurm);
@@ -101,7 +102,10 @@ class ExecutionLoader {
               const std::string& prefix = "execution.") const {
     const YAML::Node value = map[key];
     if (!value) return fallback;
-    ParamSpec spec{key, ParamType::Int, fallback, static_cast<double>(min)};
+    ParamSpec spec{.name = key,
+                   .type = ParamType::Int,
+                   .default_value = fallback,
+                   .min = static_cast<double>(min)};
     spec.max = max;
     return convert_value(value, spec, prefix + key, file_).get<int>();
   }
@@ -110,7 +114,7 @@ class ExecutionLoader {
                 double fallback) const {
     const YAML::Node value = map[key];
     if (!value) return fallback;
-    ParamSpec spec{key, ParamType::Float, fallback, min};
+    ParamSpec spec{.name = key, .type = ParamType::Float, .default_value = fallback, .min = min};
     spec.max = max;
     return convert_value(value, spec, "execution." + key, file_).get<double>();
   }
@@ -120,10 +124,10 @@ class ExecutionLoader {
       throw RecipeError(at(list), "execution.sbatch_options must be a list of options, one "
                                   "argument each (e.g. [\"--constraint=avx2\"])");
     }
+    const ParamSpec spec{.name = "sbatch_options", .type = ParamType::String, .default_value = ""};
     for (const YAML::Node& item : list) {
       const std::string option =
-          convert_value(item, {"sbatch_options", ParamType::String, ""},
-                        "execution.sbatch_options", file_).get<std::string>();
+          convert_value(item, spec, "execution.sbatch_options", file_).get<std::string>();
       if (option.size() < 2 || option[0] != '-') {
         throw RecipeError(at(item), fmt::format("'{}' is not an sbatch option (options start "
                                                 "with '-', one argument each)", option));

@@ -55,26 +55,59 @@ constexpr double kMaxStdOverMean = 10.0;
 // std; exactly one of mass_fraction and number_fraction.
 const std::vector<ParamSpec>& component_fields() {
   static const std::vector<ParamSpec> fields = {
-      {"name", ParamType::String, "", std::nullopt, true, std::nullopt, true, {}, "",
-       "component name, used in sweep paths and tables"},
-      {"density_kg_m3", ParamType::Float, nullptr, 0.0, false, std::nullopt, true, {}, "kg/m3",
-       "true density"},
-      {"mass_fraction", ParamType::Float, nullptr, 0.0, true, 1.0, true, {}, "", "mass fraction"},
-      {"number_fraction", ParamType::Float, nullptr, 0.0, true, 1.0, true, {}, "",
-       "number fraction (instead of mass_fraction)"},
+      {.name = "name",
+       .type = ParamType::String,
+       .default_value = "",
+       .doc = "component name, used in sweep paths and tables"},
+      {.name = "density_kg_m3",
+       .type = ParamType::Float,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "kg/m3",
+       .doc = "true density"},
+      {.name = "mass_fraction",
+       .type = ParamType::Float,
+       .min = 0.0,
+       .max = 1.0,
+       .doc = "mass fraction"},
+      {.name = "number_fraction",
+       .type = ParamType::Float,
+       .min = 0.0,
+       .max = 1.0,
+       .doc = "number fraction (instead of mass_fraction)"},
       // 1e6 um = 1 m: far beyond any powder, and low enough that the
       // lognormal conversion (which squares these) stays finite.
-      {"mean_um", ParamType::Float, nullptr, 0.0, false, 1e6, true, {}, "um",
-       "mean diameter"},
-      {"std_um", ParamType::Float, nullptr, 0.0, false, 1e6, true, {}, "um",
-       "standard deviation of the diameter (the lognormal width)"},
-      {"truncate_min_um", ParamType::Float, nullptr, 0.0, true, std::nullopt, true, {}, "um",
-       "smallest diameter drawn (optional)"},
-      {"truncate_max_um", ParamType::Float, nullptr, 0.0, false, std::nullopt, true, {}, "um",
-       "largest diameter drawn (optional)"},
-      {"count", ParamType::Int, nullptr, 1.0, true, std::nullopt, true, {}, "particles",
-       "draw exactly this many of this component and balance the others against it "
-       "(mass fractions only; thesis Table E.6)"},
+      {.name = "mean_um",
+       .type = ParamType::Float,
+       .min = 0.0,
+       .min_inclusive = false,
+       .max = 1e6,
+       .unit = "um",
+       .doc = "mean diameter"},
+      {.name = "std_um",
+       .type = ParamType::Float,
+       .min = 0.0,
+       .min_inclusive = false,
+       .max = 1e6,
+       .unit = "um",
+       .doc = "standard deviation of the diameter (the lognormal width)"},
+      {.name = "truncate_min_um",
+       .type = ParamType::Float,
+       .min = 0.0,
+       .unit = "um",
+       .doc = "smallest diameter drawn (optional)"},
+      {.name = "truncate_max_um",
+       .type = ParamType::Float,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "um",
+       .doc = "largest diameter drawn (optional)"},
+      {.name = "count",
+       .type = ParamType::Int,
+       .min = 1.0,
+       .unit = "particles",
+       .doc = "draw exactly this many of this component and balance the others against it (mass "
+              "fractions only; thesis Table E.6)"},
   };
   return fields;
 }
@@ -112,8 +145,8 @@ class Loader {
     check_keys(root, allowed_top_level_keys(), "");
     const YAML::Node campaign = root["campaign"];
     if (!campaign) throw RecipeError({file_, 1, 1}, "missing 'campaign' (the campaign's name)");
-    recipe.campaign = convert_value(campaign, {"campaign", ParamType::String}, "campaign", file_)
-                          .get<std::string>();
+    const ParamSpec campaign_spec{.name = "campaign", .type = ParamType::String};
+    recipe.campaign = convert_value(campaign, campaign_spec, "campaign", file_).get<std::string>();
     if (recipe.campaign.empty()) throw RecipeError(at(campaign), "campaign must not be empty");
     if (has_control_character(recipe.campaign)) {
       throw RecipeError(at(campaign), "campaign must not contain control characters (NUL, tab, "
@@ -302,7 +335,11 @@ class Loader {
       }
     }
     if (const YAML::Node replicates = node["replicates"]) {
-      ParamSpec spec{"replicates", ParamType::Int, 1, 1.0, true, 100000.0};
+      ParamSpec spec{.name = "replicates",
+       .type = ParamType::Int,
+       .default_value = 1,
+       .min = 1.0,
+       .max = 100000.0};
       sweep.replicates = convert_value(replicates, spec, "sweep.replicates", file_).get<int>();
       for (auto it = node.begin(); it != node.end(); ++it) {
         if (it->first.Scalar() == "replicates") sweep.replicates_location = at(it->first);

@@ -34,10 +34,17 @@ CoordinationStage::CoordinationStage() {
   spec_.inputs = {packing_input(), contact_list_input()};
   spec_.provides = {"coordination"};
   spec_.params = {
-      {"split_percentile", ParamType::Float, 95.0, 0.0, true, 100.0, true, {}, "%",
-       "particles above this percentile of diameter are large (Fig. 4.4: 95)"},
-      {"count_bonded", ParamType::Bool, false, std::nullopt, true, std::nullopt, true, {}, "",
-       "count the JKR bonded pairs of stage packing as contacts too"},
+      {.name = "split_percentile",
+       .type = ParamType::Float,
+       .default_value = 95.0,
+       .min = 0.0,
+       .max = 100.0,
+       .unit = "%",
+       .doc = "particles above this percentile of diameter are large (Fig. 4.4: 95)"},
+      {.name = "count_bonded",
+       .type = ParamType::Bool,
+       .default_value = false,
+       .doc = "count the JKR bonded pairs of stage packing as contacts too"},
   };
   spec_.tables = {
       {"coordination_matrix",

@@ -71,8 +71,14 @@ EnsembleStage::EnsembleStage() {
   spec_.group.enabled = true;
   spec_.group.across = {};
   spec_.params = {
-      {"confidence", ParamType::Float, 0.95, 0.0, false, 1.0, false, {}, "",
-       "confidence level of the intervals of the mean and the standard deviation"},
+      {.name = "confidence",
+       .type = ParamType::Float,
+       .default_value = 0.95,
+       .min = 0.0,
+       .min_inclusive = false,
+       .max = 1.0,
+       .max_inclusive = false,
+       .doc = "confidence level of the intervals of the mean and the standard deviation"},
   };
   spec_.tables = {
       {"ensemble_stats",

@@ -45,26 +45,45 @@ LmpmStage::LmpmStage() {
   spec_.inputs = {"sample"};
   spec_.provides = {"lmpm"};
   spec_.params = {
-      {"n0", ParamType::Float, physics::kLmpmThesisInitialPorosity, 0.0, false, 1.0, false, {}, "",
-       "initial porosity of every class (Sec. 4.2: 0.361, the fit to the simulations)"},
-      {"bins", ParamType::Int, 200, 1.0, true, std::nullopt, true, {}, "bins",
-       "size bins of the sample for phi_lmpm_bins (Sec. 5.3), at most; at most one per "
-       "particle (docs/packing-models.md, \"Bins of the sample\")"},
-      {"bin_rule", ParamType::String, "equal_volume", std::nullopt, true, std::nullopt, true,
-       {"equal_volume", "log_diameter", "equal_count"}, "",
-       "where the bin edges lie: equal solid volume per bin (converges with the bin count), "
-       "equal widths in ln d, or equal particle counts (the master curve's bins; does not "
-       "converge on the thesis blends)"},
-      {"bin_diameter", ParamType::String, "volume_weighted_mean", std::nullopt, true,
-       std::nullopt, true, {"arithmetic_mean", "volume_weighted_mean"}, "",
-       "diameter of a size bin: D[4,3] of its particles (converges fastest) or D[1,0]"},
-      {"class_diameter", ParamType::String, "arithmetic_mean", std::nullopt, true, std::nullopt,
-       true, {"arithmetic_mean", "volume_weighted_mean"}, "",
-       "diameter of a component class: mean D[1,0] of its particles (the thesis) or D[4,3]"},
-      {"unmixed_volume", ParamType::String, "own_class", std::nullopt, true, std::nullopt, true,
-       {"own_class", "controlling_mixture"}, "",
-       "specific volume of classes outside the controlling mixture: their own (Yu & Standish) "
-       "or the mixture's (the thesis authors' scripts); docs/packing-models.md"},
+      {.name = "n0",
+       .type = ParamType::Float,
+       .default_value = physics::kLmpmThesisInitialPorosity,
+       .min = 0.0,
+       .min_inclusive = false,
+       .max = 1.0,
+       .max_inclusive = false,
+       .doc = "initial porosity of every class (Sec. 4.2: 0.361, the fit to the simulations)"},
+      {.name = "bins",
+       .type = ParamType::Int,
+       .default_value = 200,
+       .min = 1.0,
+       .unit = "bins",
+       .doc = "size bins of the sample for phi_lmpm_bins (Sec. 5.3), at most; at most one per "
+              "particle (docs/packing-models.md, \"Bins of the sample\")"},
+      {.name = "bin_rule",
+       .type = ParamType::String,
+       .default_value = "equal_volume",
+       .choices = {"equal_volume", "log_diameter", "equal_count"},
+       .doc = "where the bin edges lie: equal solid volume per bin (converges with the bin "
+              "count), equal widths in ln d, or equal particle counts (the master curve's bins; "
+              "does not converge on the thesis blends)"},
+      {.name = "bin_diameter",
+       .type = ParamType::String,
+       .default_value = "volume_weighted_mean",
+       .choices = {"arithmetic_mean", "volume_weighted_mean"},
+       .doc = "diameter of a size bin: D[4,3] of its particles (converges fastest) or D[1,0]"},
+      {.name = "class_diameter",
+       .type = ParamType::String,
+       .default_value = "arithmetic_mean",
+       .choices = {"arithmetic_mean", "volume_weighted_mean"},
+       .doc = "diameter of a component class: mean D[1,0] of its particles (the thesis) or "
+              "D[4,3]"},
+      {.name = "unmixed_volume",
+       .type = ParamType::String,
+       .default_value = "own_class",
+       .choices = {"own_class", "controlling_mixture"},
+       .doc = "specific volume of classes outside the controlling mixture: their own (Yu & "
+              "Standish) or the mixture's (the thesis authors' scripts); docs/packing-models.md"},
   };
 }
 

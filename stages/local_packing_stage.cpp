@@ -72,8 +72,13 @@ LocalPackingStage::LocalPackingStage() {
   spec_.inputs = {packing_input(), "tessellate"};
   spec_.provides = {"local_packing"};
   spec_.params = {
-      {"histogram_bins", ParamType::Int, 50, 1.0, true, 100000.0, true, {}, "bins",
-       "equal-width bins of the local packing fraction on [0, 1), plus one for phi_i >= 1"},
+      {.name = "histogram_bins",
+       .type = ParamType::Int,
+       .default_value = 50,
+       .min = 1.0,
+       .max = 100000.0,
+       .unit = "bins",
+       .doc = "equal-width bins of the local packing fraction on [0, 1), plus one for phi_i >= 1"},
   };
   spec_.tables = {
       {"local_packing_histogram",

@@ -19,8 +19,12 @@ MasterCurveStage::MasterCurveStage() {
   spec_.inputs = {packing_input(), "tessellate"};
   spec_.provides = {"master_curve"};
   spec_.params = {
-      {"bins", ParamType::Int, 200, 1.0, true, std::nullopt, true, {}, "bins",
-       "equal-count diameter bins (Sec. 4.2: 200); at most one per particle"},
+      {.name = "bins",
+       .type = ParamType::Int,
+       .default_value = 200,
+       .min = 1.0,
+       .unit = "bins",
+       .doc = "equal-count diameter bins (Sec. 4.2: 200); at most one per particle"},
   };
   spec_.tables = {
       {"master_curve_bins",

@@ -74,18 +74,40 @@ PackingStage::PackingStage() {
   spec_.extra_reads = {"adhesion"};  // the JKR parameters of bonded pairs
   spec_.provides = {"packing"};
   spec_.params = {
-      {"rattler_contacts", ParamType::Int, 4, 1.0, true, std::nullopt, true, {}, "contacts",
-       "particles with fewer contacts are rattlers (Sec. 2.1.2: 4 for frictionless spheres)"},
-      {"bonded_pairs", ParamType::String, "auto", std::nullopt, true, std::nullopt, true,
-       {"auto", "none", "given"}, "",
-       "non-overlapping pairs within the JKR tear-off gap: 'auto' with the adhesion section's "
-       "parameters when adhesion is on, 'given' with the bonded_* parameters below, 'none'"},
-      {"bonded_surface_energy", ParamType::Float, nullptr, 0.0, false, std::nullopt, true, {},
-       "lj", "JKR surface energy gamma for bonded_pairs: given"},
-      {"bonded_youngs_modulus", ParamType::Float, 5.0, 0.0, false, std::nullopt, true, {},
-       "lj", "Young's modulus E for bonded_pairs: given"},
-      {"bonded_poisson_ratio", ParamType::Float, 0.0, 0.0, true, 0.5, false, {}, "",
-       "Poisson ratio nu for bonded_pairs: given; E* = E / (2 (1 - nu^2))"},
+      {.name = "rattler_contacts",
+       .type = ParamType::Int,
+       .default_value = 4,
+       .min = 1.0,
+       .unit = "contacts",
+       .doc = "particles with fewer contacts are rattlers (Sec. 2.1.2: 4 for frictionless "
+              "spheres)"},
+      {.name = "bonded_pairs",
+       .type = ParamType::String,
+       .default_value = "auto",
+       .choices = {"auto", "none", "given"},
+       .doc = "non-overlapping pairs within the JKR tear-off gap: 'auto' with the adhesion "
+              "section's parameters when adhesion is on, 'given' with the bonded_* parameters "
+              "below, 'none'"},
+      {.name = "bonded_surface_energy",
+       .type = ParamType::Float,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "lj",
+       .doc = "JKR surface energy gamma for bonded_pairs: given"},
+      {.name = "bonded_youngs_modulus",
+       .type = ParamType::Float,
+       .default_value = 5.0,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "lj",
+       .doc = "Young's modulus E for bonded_pairs: given"},
+      {.name = "bonded_poisson_ratio",
+       .type = ParamType::Float,
+       .default_value = 0.0,
+       .min = 0.0,
+       .max = 0.5,
+       .max_inclusive = false,
+       .doc = "Poisson ratio nu for bonded_pairs: given; E* = E / (2 (1 - nu^2))"},
   };
 }
 

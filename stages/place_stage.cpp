@@ -18,11 +18,21 @@ PlaceStage::PlaceStage() {
   spec_.provides = {"place"};
   spec_.uses_seed = true;
   spec_.params = {
-      {"phi0", ParamType::Float, 0.05, 0.0, false, 0.6, true, {}, "",
-       "initial packing fraction (Sec. 3.1 uses 0.05)"},
+      {.name = "phi0",
+       .type = ParamType::Float,
+       .default_value = 0.05,
+       .min = 0.0,
+       .min_inclusive = false,
+       .max = 0.6,
+       .doc = "initial packing fraction (Sec. 3.1 uses 0.05)"},
       // Bounded: the placement's running time is up to this times N.
-      {"max_attempts", ParamType::Int, 100000, 1.0, true, 1e8, true, {}, "attempts",
-       "random positions tried per particle before phi0 is declared too high"},
+      {.name = "max_attempts",
+       .type = ParamType::Int,
+       .default_value = 100000,
+       .min = 1.0,
+       .max = 1e8,
+       .unit = "attempts",
+       .doc = "random positions tried per particle before phi0 is declared too high"},
   };
 }
 

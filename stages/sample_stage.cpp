@@ -60,10 +60,19 @@ SampleStage::SampleStage() {
   spec_.provides = {"sample"};
   spec_.uses_seed = true;
   spec_.params = {
-      {"tolerance", ParamType::Float, 1e-3, 0.0, false, 1.0, false, {}, "",
-       "largest relative mass-fraction error allowed (Appendix B.3; Sec. 4.1 uses 1e-3)"},
-      {"target_n", ParamType::Int, nullptr, 1.0, true, std::nullopt, true, {}, "particles",
-       "draw exactly this many particles (needed with number fractions)"},
+      {.name = "tolerance",
+       .type = ParamType::Float,
+       .default_value = 1e-3,
+       .min = 0.0,
+       .min_inclusive = false,
+       .max = 1.0,
+       .max_inclusive = false,
+       .doc = "largest relative mass-fraction error allowed (Appendix B.3; Sec. 4.1 uses 1e-3)"},
+      {.name = "target_n",
+       .type = ParamType::Int,
+       .min = 1.0,
+       .unit = "particles",
+       .doc = "draw exactly this many particles (needed with number fractions)"},
   };
   spec_.validate = check_distributions;
 }

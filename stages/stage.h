@@ -26,17 +26,22 @@ namespace ppipe::stages {
 enum class ParamType { Float, Int, String, Bool };
 
 // One recipe parameter in a stage's section, with its default and range.
+// Written with designated initializers, a row per parameter as in
+// docs/recipe-parameters.md: {.name = "pressure", .type = ParamType::Float,
+// .default_value = 1e-6, .min = 0.0, .min_inclusive = false, .unit = "lj
+// pressure", .doc = "..."}. Every member has a default (`{}` included), so
+// a row names only what differs.
 struct ParamSpec {
-  std::string name;
+  std::string name{};
   ParamType type = ParamType::Float;
-  nlohmann::json default_value;  // null: the parameter is optional and may be absent
-  std::optional<double> min;
+  nlohmann::json default_value{};  // null: the parameter is optional and may be absent
+  std::optional<double> min{};
   bool min_inclusive = true;
-  std::optional<double> max;
+  std::optional<double> max{};
   bool max_inclusive = true;
-  std::vector<std::string> choices;  // allowed strings, for ParamType::String
-  std::string unit;
-  std::string doc;
+  std::vector<std::string> choices{};  // allowed strings, for ParamType::String
+  std::string unit{};
+  std::string doc{};
   // false for settings that only shape output (log verbosity, dump
   // interval): they are kept out of the key, so changing them re-runs nothing.
   bool affects_result = true;

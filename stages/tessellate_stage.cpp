@@ -29,10 +29,18 @@ TessellateStage::TessellateStage() {
   spec_.inputs = {packing_input()};
   spec_.provides = {"tessellation"};
   spec_.params = {
-      {"spheres_per_block", ParamType::Float, 5.0, 0.0, false, std::nullopt, true, {}, "particles",
-       "mean particles per Voro++ computational block (speed only; Voro++ suggests ~5)", false},
-      {"record_faces", ParamType::Bool, true, std::nullopt, true, std::nullopt, true, {}, "",
-       "store face areas and neighbours in voronoi.h5 (volumes and face counts always)"},
+      {.name = "spheres_per_block",
+       .type = ParamType::Float,
+       .default_value = 5.0,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "particles",
+       .doc = "mean particles per Voro++ computational block (speed only; Voro++ suggests ~5)",
+       .affects_result = false},
+      {.name = "record_faces",
+       .type = ParamType::Bool,
+       .default_value = true,
+       .doc = "store face areas and neighbours in voronoi.h5 (volumes and face counts always)"},
   };
 }
 

@@ -113,18 +113,35 @@ UniformityStage::UniformityStage() {
   spec_.provides = {"uniformity"};
   spec_.uses_seed = true;
   spec_.params = {
-      {"points", ParamType::Int, 1000, 2.0, true, std::nullopt, true, {}, "points",
-       "random sampling points M (Sec. 4.3: 1000)"},
-      {"shell_thickness", ParamType::Float, nullptr, 0.0, false, std::nullopt, true, {}, "d_min",
-       "dL; default a tenth of the smallest diameter (Sec. 4.3), or max_radius / shell_count "
-       "when shell_count is given"},
-      {"shell_count", ParamType::Int, nullptr, 1.0, true, std::nullopt, true, {}, "shells",
-       "J; default as many shells of thickness dL as fit within max_radius"},
-      {"max_radius", ParamType::Float, nullptr, 0.0, false, std::nullopt, true, {}, "d_min",
-       "largest sampling radius L; default and upper bound half the smallest perpendicular "
-       "cell width (Eq. 3.5, corrected)"},
-      {"record_samples", ParamType::Bool, true, std::nullopt, true, std::nullopt, true, {}, "",
-       "store every point's solid volumes (M x J x K) in uniformity.h5"},
+      {.name = "points",
+       .type = ParamType::Int,
+       .default_value = 1000,
+       .min = 2.0,
+       .unit = "points",
+       .doc = "random sampling points M (Sec. 4.3: 1000)"},
+      {.name = "shell_thickness",
+       .type = ParamType::Float,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "d_min",
+       .doc = "dL; default a tenth of the smallest diameter (Sec. 4.3), or max_radius / "
+              "shell_count when shell_count is given"},
+      {.name = "shell_count",
+       .type = ParamType::Int,
+       .min = 1.0,
+       .unit = "shells",
+       .doc = "J; default as many shells of thickness dL as fit within max_radius"},
+      {.name = "max_radius",
+       .type = ParamType::Float,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "d_min",
+       .doc = "largest sampling radius L; default and upper bound half the smallest "
+              "perpendicular cell width (Eq. 3.5, corrected)"},
+      {.name = "record_samples",
+       .type = ParamType::Bool,
+       .default_value = true,
+       .doc = "store every point's solid volumes (M x J x K) in uniformity.h5"},
   };
   spec_.tables = {
       {"uniformity_curve",

@@ -112,7 +112,10 @@ ExitDecision evaluate_exit(const ExitRule& rule, const CriterionValues& values,
 
 std::string criteria_names(const std::vector<Criterion>& criteria) {
   std::string text;
-  for (Criterion c : criteria) text += (text.empty() ? "" : "+") + criterion_name(c);
+  for (Criterion c : criteria) {
+    if (!text.empty()) text += '+';
+    text += criterion_name(c);
+  }
   return text;
 }
 

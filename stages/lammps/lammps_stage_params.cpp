@@ -9,43 +9,95 @@ using stages::ParamType;
 
 std::vector<ParamSpec> contact_material_params() {
   return {
-      {"youngs_modulus", ParamType::Float, 5.0, 0.0, false, std::nullopt, true, {}, "lj",
-       "Young's modulus E (Sec. 3.1: 5, so that relative overlaps stay below 1e-2 at P = 1e-6)"},
-      {"poisson_ratio", ParamType::Float, 0.0, 0.0, true, 0.5, false, {}, "",
-       "Poisson ratio nu; E* = E / (2 (1 - nu^2))"},
-      {"restitution", ParamType::Float, 0.1, 0.0, false, 1.0, true, {}, "",
-       "nominal restitution e of the Tsuji damping; with damping_map tsuji (Eq. 2.9, as "
-       "LAMMPS and the thesis) 0.1 realises 0.235 (docs/contact-models.md)"},
-      {"damping_map", ParamType::String, "tsuji", std::nullopt, true, std::nullopt, true,
-       {"tsuji", "tsuji/exact"}, "",
-       "e to damping factor: 'tsuji' = thesis Eq. 2.9; 'tsuji/exact' realises e exactly "
-       "(project pair style ppipe/jkr)"},
+      {.name = "youngs_modulus",
+       .type = ParamType::Float,
+       .default_value = 5.0,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "lj",
+       .doc = "Young's modulus E (Sec. 3.1: 5, so that relative overlaps stay below 1e-2 at P = "
+              "1e-6)"},
+      {.name = "poisson_ratio",
+       .type = ParamType::Float,
+       .default_value = 0.0,
+       .min = 0.0,
+       .max = 0.5,
+       .max_inclusive = false,
+       .doc = "Poisson ratio nu; E* = E / (2 (1 - nu^2))"},
+      {.name = "restitution",
+       .type = ParamType::Float,
+       .default_value = 0.1,
+       .min = 0.0,
+       .min_inclusive = false,
+       .max = 1.0,
+       .doc = "nominal restitution e of the Tsuji damping; with damping_map tsuji (Eq. 2.9, as "
+              "LAMMPS and the thesis) 0.1 realises 0.235 (docs/contact-models.md)"},
+      {.name = "damping_map",
+       .type = ParamType::String,
+       .default_value = "tsuji",
+       .choices = {"tsuji", "tsuji/exact"},
+       .doc = "e to damping factor: 'tsuji' = thesis Eq. 2.9; 'tsuji/exact' realises e exactly "
+              "(project pair style ppipe/jkr)"},
   };
 }
 
 std::vector<ParamSpec> run_control_params(double default_max_relative_overlap,
                                           const std::string& overlap_doc) {
   return {
-      {"neighbor_skin", ParamType::Float, 0.5, 0.0, false, std::nullopt, true, {}, "d_min",
-       "neighbour-list skin (`neighbor SKIN multi`; the authors' scripts: 0.5)"},
+      {.name = "neighbor_skin",
+       .type = ParamType::Float,
+       .default_value = 0.5,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "d_min",
+       .doc = "neighbour-list skin (`neighbor SKIN multi`; the authors' scripts: 0.5)"},
       // At most 2^31 - 1: LAMMPS's `run N` and `thermo N` take an int.
-      {"check_interval", ParamType::Int, 25000, 1.0, true, 2147483647.0, true, {}, "steps",
-       "steps between analyses: time-series row, guards and exit checks (thesis: 25000)"},
-      {"max_steps", ParamType::Int, 8000000, 1.0, true, std::nullopt, true, {}, "steps",
-       "the stage is physically invalid if its exit rule has not held by then (scripts: 8e6)"},
-      {"max_relative_overlap", ParamType::Float, default_max_relative_overlap, 0.0, false,
-       std::nullopt, true, {}, "", overlap_doc},
-      {"unstable_relative_overlap", ParamType::Float, 0.1, 0.0, false, std::nullopt, true, {}, "",
-       "physically invalid (simulation unstable) once any contact's overlap over the smaller "
-       "radius exceeds this at a check; collisions on the way may pass max_relative_overlap"},
-      {"checkpoint_interval", ParamType::Int, 100000, 0.0, true, std::nullopt, true, {},
-       "steps",
-       "steps between restart files in the staging folder (a multiple of check_interval; 0: "
-       "none); a rerun continues from the newest. In the key: every run passes through its "
-       "own checkpoints, so that a resumed run is bit-identical to an uninterrupted one"},
-      {"mpi_ranks", ParamType::Int, 1, 1.0, true, 4096.0, true, {}, "ranks",
-       "MPI ranks for LAMMPS (mpirun -np K when > 1; $PPIPE_MPI_RANKS overrides); speed only",
-       false},
+      {.name = "check_interval",
+       .type = ParamType::Int,
+       .default_value = 25000,
+       .min = 1.0,
+       .max = 2147483647.0,
+       .unit = "steps",
+       .doc = "steps between analyses: time-series row, guards and exit checks (thesis: 25000)"},
+      {.name = "max_steps",
+       .type = ParamType::Int,
+       .default_value = 8000000,
+       .min = 1.0,
+       .unit = "steps",
+       .doc = "the stage is physically invalid if its exit rule has not held by then (scripts: "
+              "8e6)"},
+      {.name = "max_relative_overlap",
+       .type = ParamType::Float,
+       .default_value = default_max_relative_overlap,
+       .min = 0.0,
+       .min_inclusive = false,
+       .doc = overlap_doc},
+      {.name = "unstable_relative_overlap",
+       .type = ParamType::Float,
+       .default_value = 0.1,
+       .min = 0.0,
+       .min_inclusive = false,
+       .doc = "physically invalid (simulation unstable) once any contact's overlap over the "
+              "smaller radius exceeds this at a check; collisions on the way may pass "
+              "max_relative_overlap"},
+      {.name = "checkpoint_interval",
+       .type = ParamType::Int,
+       .default_value = 100000,
+       .min = 0.0,
+       .unit = "steps",
+       .doc = "steps between restart files in the staging folder (a multiple of check_interval; "
+              "0: none); a rerun continues from the newest. In the key: every run passes "
+              "through its own checkpoints, so that a resumed run is bit-identical to an "
+              "uninterrupted one"},
+      {.name = "mpi_ranks",
+       .type = ParamType::Int,
+       .default_value = 1,
+       .min = 1.0,
+       .max = 4096.0,
+       .unit = "ranks",
+       .doc = "MPI ranks for LAMMPS (mpirun -np K when > 1; $PPIPE_MPI_RANKS overrides); speed "
+              "only",
+       .affects_result = false},
   };
 }
 

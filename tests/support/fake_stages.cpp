@@ -55,7 +55,7 @@ class TallyStage final : public stages::Stage {
   explicit TallyStage(std::shared_ptr<FakeStageLog> log) : log_(std::move(log)) {
     spec_.name = "tally";
     spec_.section = "epsilon";
-    spec_.params = {{"scale", ParamType::Float, 1.0}};
+    spec_.params = {{.name = "scale", .type = ParamType::Float, .default_value = 1.0}};
     spec_.inputs = {"first"};
     spec_.provides = {"tally"};
     spec_.group.enabled = true;
@@ -96,14 +96,15 @@ stages::StageSpec spec(const std::string& name, int version, const std::string& 
   s.version = version;
   s.section = section;
   for (const auto& p : params) {
-    s.params.push_back({p, ParamType::Float, 1.0, std::nullopt, true, std::nullopt, true, {},
-                        "", "a fake parameter"});
+    s.params.push_back(
+        {.name = p, .type = ParamType::Float, .default_value = 1.0, .doc = "a fake parameter"});
   }
-  s.params.push_back({"fail", ParamType::Bool, false});
-  s.params.push_back({"invalid", ParamType::Bool, false});
-  ParamSpec verbosity{"verbosity", ParamType::Int, 0};
-  verbosity.affects_result = false;
-  s.params.push_back(verbosity);
+  s.params.push_back({.name = "fail", .type = ParamType::Bool, .default_value = false});
+  s.params.push_back({.name = "invalid", .type = ParamType::Bool, .default_value = false});
+  s.params.push_back({.name = "verbosity",
+                      .type = ParamType::Int,
+                      .default_value = 0,
+                      .affects_result = false});
   for (const auto& i : inputs) s.inputs.emplace_back(i);
   s.provides = {name};
   s.uses_seed = seeded;
