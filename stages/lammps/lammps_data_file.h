@@ -28,9 +28,17 @@ struct DataFileState {
   std::size_t size() const { return diameters.size(); }
 };
 
-// Throws std::runtime_error if the arrays differ in length, a type is out
-// of range, the box is not upper triangular with positive edges, or the
-// file cannot be written. Written to a temporary name and renamed.
+// The one LAMMPS data-file writer (the stages' start files and `ppipe
+// export` both use it): the title as the first line, the header, the box,
+// `Atoms # sphere` lines "id type diameter density x y z ix iy iz", and
+// `Velocities` when there are any. Throws std::runtime_error if the arrays
+// differ in length, a type is out of range, or the box is not upper
+// triangular with positive edges.
+std::string lammps_data_text(const DataFileState& state, const std::string& title);
+
+// lammps_data_text written atomically (store::write_file_atomic: a temporary
+// file created exclusively beside it, then renamed). Throws
+// std::runtime_error as lammps_data_text, or if the file cannot be written.
 void write_lammps_data_file(const std::filesystem::path& file, const DataFileState& state,
                             const std::string& title);
 
