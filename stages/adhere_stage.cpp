@@ -77,7 +77,12 @@ AdhereStage::AdhereStage() {
   // another order and trajectories differ at round-off.
   // 3: ppipe/jkr's contact radius in closed form (was a Newton iteration);
   // forces differ at round-off (~1e-15, up to ~1e-12 near tear-off).
-  spec_.version = 3;
+  // 4: the monitor's bonded pairs come from ppipe/jkr's contact memory (a
+  // pair within delta_c that never touched pulled in the recorded C and
+  // virial pressure, though the style applies no force to it); the
+  // trajectory and the exit decisions are unchanged, the time series is not;
+  // the time series records the pruned network's isostatic excess too.
+  spec_.version = 4;
   spec_.section = kSection;
   spec_.summary = "JKR adhesion (NVE, fixed cell) until the zero-contact particles have settled";
   spec_.inputs = {"compress"};
@@ -90,45 +95,86 @@ AdhereStage::AdhereStage() {
   spec_.cost.cpu_seconds = [](double n) { return 0.0233 * std::pow(n, 1.02); };
   spec_.cost.ranks_param = "mpi_ranks";
   spec_.params = {
-      {"enabled", ParamType::Bool, true, std::nullopt, true, std::nullopt, true, {}, "",
-       "run the adhesion stage; false: tessellation and analysis take the compress output",
-       false},
+      {.name = "enabled",
+       .type = ParamType::Bool,
+       .default_value = true,
+       .doc = "run the adhesion stage; false: tessellation and analysis take the compress output",
+       .affects_result = false},
   };
   const auto material = lammps::contact_material_params();
   spec_.params.insert(spec_.params.end(), material.begin(), material.end());
   const std::vector<ParamSpec> own = {
-      {"surface_energy", ParamType::Float, nullptr, 0.0, true, std::nullopt, true, {}, "lj",
-       "JKR surface energy gamma; absent: from equilibrium_relative_overlap by Eq. A.1"},
-      {"equilibrium_relative_overlap", ParamType::Float, 1e-2, 0.0, false, std::nullopt, true,
-       {}, "", "eps of Eq. A.1: gamma = M/2 (eps / 3.094)^(3/2)"},
-      {"surface_energy_modulus", ParamType::String, "effective", std::nullopt, true,
-       std::nullopt, true, {"effective", "youngs"}, "",
-       "M in Eq. A.1: 'effective' = E* as derived (gamma = 2.297e-4 for E = 5: the largest "
-       "relative overlap after adhesion is the design 1e-2, as Fig. A.4), 'youngs' = E as the "
-       "authors' scripts (twice that gamma; overlaps to 1.6e-2)"},
-      {"release_speed_factor", ParamType::Float, 10.0, 0.0, true, std::nullopt, true, {}, "",
-       "zero-contact particles move at factor v_s / sqrt(3) (Sec. 3.1, Appendix A.2: 10)"},
-      {"release_scaling", ParamType::String, "each", std::nullopt, true, std::nullopt, true,
-       {"each", "shared_maximum"}, "",
-       "'each': every released particle at the release speed (the scripts); "
-       "'shared_maximum': v scaled by speed / v_max of the released (Sec. 3.1's formula)"},
-      {"timestep_fraction", ParamType::Float, 10.0, 0.0, false, std::nullopt, true, {}, "",
-       "T of Eq. 3.1 at the largest speed after the release; fixed for the stage"},
-      {"resolve_contact_stiffness", ParamType::Bool, true, std::nullopt, true, std::nullopt, true,
-       {}, "", "as compression.resolve_contact_stiffness"},
-      {"zero_contact_tolerance", ParamType::Float, 0.01, 0.0, false, std::nullopt, true, {}, "",
-       "exit criterion: fraction of particles without a contact below this"},
-      {"rattler_change_tolerance", ParamType::Float, 0.01, 0.0, false, std::nullopt, true, {},
-       "", "exit criterion: relative change of the fraction with < 4 contacts over "
-       "change_window steps"},
-      {"coordination_change_tolerance", ParamType::Float, 0.01, 0.0, false, std::nullopt, true,
-       {}, "", "exit criterion: relative change of Z = 2M/N over change_window steps"},
-      {"change_window", ParamType::Int, 25000, 0.0, true, std::nullopt, true, {}, "steps",
-       "the change criteria compare a check with the one this many steps before (a multiple "
-       "of check_interval; the thesis: its check interval, 25 000), so that checking more "
-       "often does not weaken them"},
-      {"exit_when", ParamType::String, "all", std::nullopt, true, std::nullopt, true,
-       {"all", "any"}, "", "end when all three criteria hold, or when any one does"},
+      {.name = "surface_energy",
+       .type = ParamType::Float,
+       .min = 0.0,
+       .unit = "lj",
+       .doc = "JKR surface energy gamma; absent: from equilibrium_relative_overlap by Eq. A.1"},
+      {.name = "equilibrium_relative_overlap",
+       .type = ParamType::Float,
+       .default_value = 1e-2,
+       .min = 0.0,
+       .min_inclusive = false,
+       .doc = "eps of Eq. A.1: gamma = M/2 (eps / 3.094)^(3/2)"},
+      {.name = "surface_energy_modulus",
+       .type = ParamType::String,
+       .default_value = "effective",
+       .choices = {"effective", "youngs"},
+       .doc = "M in Eq. A.1: 'effective' = E* as derived (gamma = 2.297e-4 for E = 5: the "
+              "largest relative overlap after adhesion is the design 1e-2, as Fig. A.4), "
+              "'youngs' = E as the authors' scripts (twice that gamma; overlaps to 1.6e-2)"},
+      {.name = "release_speed_factor",
+       .type = ParamType::Float,
+       .default_value = 10.0,
+       .min = 0.0,
+       .doc = "zero-contact particles move at factor v_s / sqrt(3) (Sec. 3.1, Appendix A.2: 10)"},
+      {.name = "release_scaling",
+       .type = ParamType::String,
+       .default_value = "each",
+       .choices = {"each", "shared_maximum"},
+       .doc = "'each': every released particle at the release speed (the scripts); "
+              "'shared_maximum': v scaled by speed / v_max of the released (Sec. 3.1's formula)"},
+      {.name = "timestep_fraction",
+       .type = ParamType::Float,
+       .default_value = 10.0,
+       .min = 0.0,
+       .min_inclusive = false,
+       .doc = "T of Eq. 3.1 at the largest speed after the release; fixed for the stage"},
+      {.name = "resolve_contact_stiffness",
+       .type = ParamType::Bool,
+       .default_value = true,
+       .doc = "as compression.resolve_contact_stiffness"},
+      {.name = "zero_contact_tolerance",
+       .type = ParamType::Float,
+       .default_value = 0.01,
+       .min = 0.0,
+       .min_inclusive = false,
+       .doc = "exit criterion: fraction of particles without a contact below this"},
+      {.name = "rattler_change_tolerance",
+       .type = ParamType::Float,
+       .default_value = 0.01,
+       .min = 0.0,
+       .min_inclusive = false,
+       .doc = "exit criterion: relative change of the fraction with < 4 contacts over "
+              "change_window steps"},
+      {.name = "coordination_change_tolerance",
+       .type = ParamType::Float,
+       .default_value = 0.01,
+       .min = 0.0,
+       .min_inclusive = false,
+       .doc = "exit criterion: relative change of Z = 2M/N over change_window steps"},
+      {.name = "change_window",
+       .type = ParamType::Int,
+       .default_value = 25000,
+       .min = 0.0,
+       .unit = "steps",
+       .doc = "the change criteria compare a check with the one this many steps before (a "
+              "multiple of check_interval; the thesis: its check interval, 25 000), so that "
+              "checking more often does not weaken them"},
+      {.name = "exit_when",
+       .type = ParamType::String,
+       .default_value = "all",
+       .choices = {"all", "any"},
+       .doc = "end when all three criteria hold, or when any one does"},
   };
   spec_.params.insert(spec_.params.end(), own.begin(), own.end());
   const auto control = lammps::run_control_params(

@@ -57,7 +57,9 @@ void apply_compression_section(const json& section, lammps::DriverControl& c) {
 
 CompressStage::CompressStage() {
   spec_.name = "compress";
-  spec_.version = 2;
+  // 3: the time series (and the results) record the rattler-pruned
+  // network's isostatic excess at every check (docs/analysis.md).
+  spec_.version = 3;
   spec_.section = kSection;
   spec_.summary = "NPH compression with frictionless Hertz contacts until C and PR are small";
   spec_.inputs = {"place"};
@@ -72,40 +74,98 @@ CompressStage::CompressStage() {
   spec_.cost.ranks_param = "mpi_ranks";
   spec_.params = lammps::contact_material_params();
   const std::vector<ParamSpec> own = {
-      {"pressure", ParamType::Float, 1e-6, 0.0, false, std::nullopt, true, {}, "lj pressure",
-       "external pressure P of the barostat on x, y, z; the tilts are held at 0 (Sec. 3.1)"},
-      {"pressure_damping", ParamType::Float, 1e4, 0.0, false, std::nullopt, true, {}, "lj time",
-       "barostat damping time Pdamp (Sec. 3.1; cell inertia, Eq. 2.20)"},
-      {"barostat_temperature", ParamType::Float, 1e-5, 0.0, false, std::nullopt, true, {}, "lj",
-       "ptemp: the temperature in the barostat's mass, needed as the atoms start at rest"},
-      {"barostat_drag", ParamType::Float, 0.0, 0.0, true, std::nullopt, true, {}, "",
-       "drag factor of fix nph on the barostat (LAMMPS fix nh `drag`; 0: none, the thesis): "
-       "damps the cell's oscillation about the jammed volume"},
-      {"precompression_pressure_factor", ParamType::Float, 1.0, 1.0, true, 1e4, true, {}, "",
-       "staged compression (a ppipe addition): first at this multiple of P until the exit rule "
-       "holds there, then on at P until it holds again (1: one stage, the thesis). Under P the "
-       "settling is slow because the forces that rearrange the packing are small"},
-      {"initial_timestep_fraction", ParamType::Float, 40.0, 0.0, false, std::nullopt, true, {},
-       "", "T0: dt = Hertz collision time (Eq. 2.10) / T0 during the first initial_steps"},
-      {"initial_steps", ParamType::Int, 100000, 0.0, true, std::nullopt, true, {}, "steps",
-       "steps at T0 with the assumed initial_max_speed (a multiple of check_interval)"},
-      {"initial_max_speed", ParamType::Float, 0.5, 0.0, false, std::nullopt, true, {}, "lj",
-       "v_max assumed for the first timestep (the scripts: 1/2; the thesis text: 1)"},
-      {"timestep_fraction", ParamType::Float, 10.0, 0.0, false, std::nullopt, true, {}, "",
-       "T of Eq. 3.1 after the initial steps (thesis: 10)"},
-      {"timestep_update_interval", ParamType::Int, 25000, 0.0, true, std::nullopt, true, {},
-       "steps", "dt is recomputed from the current v_max this often (0: never)"},
-      {"timestep_growth_limit", ParamType::Float, 2.0, 1.0, true, std::nullopt, true, {}, "",
-       "an update may raise dt by at most this factor, so that the switch from T0 to T "
-       "during the cell's collapse cannot jump it (1e9: the scripts' unlimited schedule)"},
-      {"resolve_contact_stiffness", ParamType::Bool, true, std::nullopt, true, std::nullopt, true,
-       {}, "",
-       "let Eq. 3.1 use at least the impact speed whose Hertz collision reaches the largest "
-       "relative overlap, so a packing at rest keeps a timestep that resolves its contacts"},
-      {"cundall_tolerance", ParamType::Float, 0.01, 0.0, false, std::nullopt, true, {}, "",
-       "exit once the Cundall parameter C (Eq. 3.2) is below this"},
-      {"pressure_ratio_tolerance", ParamType::Float, 0.001, 0.0, false, std::nullopt, true, {},
-       "", "... and the kinetic pressure ratio PR (Eq. 3.3) below this"},
+      {.name = "pressure",
+       .type = ParamType::Float,
+       .default_value = 1e-6,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "lj pressure",
+       .doc = "external pressure P of the barostat on x, y, z; the tilts are held at 0 (Sec. "
+              "3.1)"},
+      {.name = "pressure_damping",
+       .type = ParamType::Float,
+       .default_value = 1e4,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "lj time",
+       .doc = "barostat damping time Pdamp (Sec. 3.1; cell inertia, Eq. 2.20)"},
+      {.name = "barostat_temperature",
+       .type = ParamType::Float,
+       .default_value = 1e-5,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "lj",
+       .doc = "ptemp: the temperature in the barostat's mass, needed as the atoms start at rest"},
+      {.name = "barostat_drag",
+       .type = ParamType::Float,
+       .default_value = 0.0,
+       .min = 0.0,
+       .doc = "drag factor of fix nph on the barostat (LAMMPS fix nh `drag`; 0: none, the "
+              "thesis): damps the cell's oscillation about the jammed volume"},
+      {.name = "precompression_pressure_factor",
+       .type = ParamType::Float,
+       .default_value = 1.0,
+       .min = 1.0,
+       .max = 1e4,
+       .doc = "staged compression (a ppipe addition): first at this multiple of P until the "
+              "exit rule holds there, then on at P until it holds again (1: one stage, the "
+              "thesis). Under P the settling is slow because the forces that rearrange the "
+              "packing are small"},
+      {.name = "initial_timestep_fraction",
+       .type = ParamType::Float,
+       .default_value = 40.0,
+       .min = 0.0,
+       .min_inclusive = false,
+       .doc = "T0: dt = Hertz collision time (Eq. 2.10) / T0 during the first initial_steps"},
+      {.name = "initial_steps",
+       .type = ParamType::Int,
+       .default_value = 100000,
+       .min = 0.0,
+       .unit = "steps",
+       .doc = "steps at T0 with the assumed initial_max_speed (a multiple of check_interval)"},
+      {.name = "initial_max_speed",
+       .type = ParamType::Float,
+       .default_value = 0.5,
+       .min = 0.0,
+       .min_inclusive = false,
+       .unit = "lj",
+       .doc = "v_max assumed for the first timestep (the scripts: 1/2; the thesis text: 1)"},
+      {.name = "timestep_fraction",
+       .type = ParamType::Float,
+       .default_value = 10.0,
+       .min = 0.0,
+       .min_inclusive = false,
+       .doc = "T of Eq. 3.1 after the initial steps (thesis: 10)"},
+      {.name = "timestep_update_interval",
+       .type = ParamType::Int,
+       .default_value = 25000,
+       .min = 0.0,
+       .unit = "steps",
+       .doc = "dt is recomputed from the current v_max this often (0: never)"},
+      {.name = "timestep_growth_limit",
+       .type = ParamType::Float,
+       .default_value = 2.0,
+       .min = 1.0,
+       .doc = "an update may raise dt by at most this factor, so that the switch from T0 to T "
+              "during the cell's collapse cannot jump it (1e9: the scripts' unlimited schedule)"},
+      {.name = "resolve_contact_stiffness",
+       .type = ParamType::Bool,
+       .default_value = true,
+       .doc = "let Eq. 3.1 use at least the impact speed whose Hertz collision reaches the "
+              "largest relative overlap, so a packing at rest keeps a timestep that resolves "
+              "its contacts"},
+      {.name = "cundall_tolerance",
+       .type = ParamType::Float,
+       .default_value = 0.01,
+       .min = 0.0,
+       .min_inclusive = false,
+       .doc = "exit once the Cundall parameter C (Eq. 3.2) is below this"},
+      {.name = "pressure_ratio_tolerance",
+       .type = ParamType::Float,
+       .default_value = 0.001,
+       .min = 0.0,
+       .min_inclusive = false,
+       .doc = "... and the kinetic pressure ratio PR (Eq. 3.3) below this"},
   };
   spec_.params.insert(spec_.params.end(), own.begin(), own.end());
   const auto control = lammps::run_control_params(

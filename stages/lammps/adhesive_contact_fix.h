@@ -46,6 +46,10 @@ class AdhesiveContactFix : public LAMMPS_NS::Fix {
 
   // Number of partners stored for an owned atom (for tests and diagnostics).
   int partner_count(int local_index) const;
+  // The IDs of an owned atom's partners, sorted.
+  const std::vector<LAMMPS_NS::tagint>& partners(int local_index) const {
+    return partners_[local_index];
+  }
 
   // LAMMPS per-atom array callbacks.
   void grow_arrays(int nmax) override;

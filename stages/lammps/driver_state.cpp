@@ -25,7 +25,8 @@ const std::vector<std::string>& time_series_columns() {
                                                    "max_speed",
                                                    "max_relative_overlap",
                                                    "contacts",
-                                                   "bonded_pairs"};
+                                                   "bonded_pairs",
+                                                   "isostatic_excess"};
   return columns;
 }
 
@@ -46,7 +47,8 @@ std::vector<double> time_series_values(const TimeSeriesRow& r) {
           r.max_speed,
           r.max_relative_overlap,
           r.contacts,
-          r.bonded_pairs};
+          r.bonded_pairs,
+          r.isostatic_excess};
 }
 
 namespace {
@@ -86,7 +88,7 @@ TimeSeriesRow time_series_row_from_json(const json& j) {
        {&r.time, &r.timestep, &r.packing_fraction, &r.mean_coordination, &r.nonrattler_coordination,
         &r.rattler_fraction, &r.zero_contact_fraction, &r.cundall, &r.pressure_ratio, &r.pressure,
         &r.virial_pressure, &r.kinetic_energy, &r.max_speed, &r.max_relative_overlap, &r.contacts,
-        &r.bonded_pairs}) {
+        &r.bonded_pairs, &r.isostatic_excess}) {
     *field = number_from(v[k++]);
   }
   r.box_h = j.at("box_h").get<std::array<double, 9>>();

@@ -34,6 +34,9 @@ struct TimeSeriesRow {
   double max_relative_overlap = 0.0;
   double contacts = 0.0;          // M
   double bonded_pairs = 0.0;      // JKR pairs bonded beyond contact
+  // PackingAnalysis::isostatic_excess: whether the packing at this check
+  // is rigid (>= 0) rather than near Z_nr = 6 (docs/analysis.md).
+  double isostatic_excess = 0.0;
   std::array<double, 9> box_h{};  // row-major, Eq. 2.16
 };
 

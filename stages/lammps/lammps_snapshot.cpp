@@ -2,10 +2,15 @@
 
 #include <lammps/library.h>
 #include <lammps/lmptype.h>
+#include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
+
+#include "stages/lammps/adhesive_contact_fix.h"
+#include "stages/lammps/lammps_headers.h"
 
 namespace ppipe::lammps {
 
@@ -18,6 +23,47 @@ std::vector<T> gather(void* handle, const char* name, int type, int count, std::
   std::string writable = name;
   lammps_gather_atoms(handle, writable.data(), type, count, data.data());
   return data;
+}
+
+// The pairs in ppipe/jkr's contact memory, from every rank: each owned atom
+// lists its partners' IDs, and the pair is taken from the atom with the
+// smaller ID (both hold it). Indices are IDs - 1, the gather's order.
+std::optional<std::vector<AtomPair>> gather_adhesive_memory(void* handle) {
+  auto* lmp = static_cast<LAMMPS_NS::LAMMPS*>(handle);
+  const int index = lmp->modify->find_fix(AdhesiveContactFix::kFixId);
+  if (index < 0) return std::nullopt;
+  const auto* memory = dynamic_cast<const AdhesiveContactFix*>(lmp->modify->fix[index]);
+  if (!memory) return std::nullopt;
+  std::vector<long long> mine;  // flattened (first, second)
+  const LAMMPS_NS::tagint* tag = lmp->atom->tag;
+  for (int i = 0; i < lmp->atom->nlocal; ++i) {
+    for (const LAMMPS_NS::tagint partner : memory->partners(i)) {
+      if (tag[i] <= partner) {
+        mine.push_back(static_cast<long long>(tag[i]) - 1);
+        mine.push_back(static_cast<long long>(partner) - 1);
+      }
+    }
+  }
+  int ranks = 1;
+  MPI_Comm_size(lmp->world, &ranks);
+  const int my_count = static_cast<int>(mine.size());
+  std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
+  MPI_Allgather(&my_count, 1, MPI_INT, counts.data(), 1, MPI_INT, lmp->world);
+  int total = 0;
+  for (int r = 0; r < ranks; ++r) {
+    offsets[static_cast<std::size_t>(r)] = total;
+    total += counts[static_cast<std::size_t>(r)];
+  }
+  std::vector<long long> all(static_cast<std::size_t>(total));
+  MPI_Allgatherv(mine.data(), my_count, MPI_LONG_LONG, all.data(), counts.data(), offsets.data(),
+                 MPI_LONG_LONG, lmp->world);
+  std::vector<AtomPair> pairs;
+  pairs.reserve(all.size() / 2);
+  for (std::size_t k = 0; k + 1 < all.size(); k += 2) {
+    pairs.emplace_back(static_cast<std::uint32_t>(all[k]), static_cast<std::uint32_t>(all[k + 1]));
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
 }
 
 }  // namespace
@@ -56,6 +102,7 @@ LammpsSnapshot gather_snapshot(void* handle, bool with_pressure) {
     s.box_finite = false;
   }
   if (with_pressure) s.pressure = lammps_get_thermo(handle, "press");
+  s.atoms.adhesive_memory = gather_adhesive_memory(handle);
   return s;
 }
 

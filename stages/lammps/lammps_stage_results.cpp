@@ -56,6 +56,7 @@ void add_run_results(const json& s, const std::string& stage, stages::StageResul
   result.add("Z", last.mean_coordination, "contacts");
   result.add("Z_nr", last.nonrattler_coordination, "contacts");
   result.add("Z_nr_pruned", s.at("nonrattler_coordination_pruned").get<double>(), "contacts");
+  result.add("isostatic_excess", last.isostatic_excess, "contacts");
   result.add("rattler_fraction", last.rattler_fraction);
   result.add("zero_contact_fraction", last.zero_contact_fraction);
   result.add("C", last.cundall);

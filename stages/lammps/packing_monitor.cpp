@@ -98,6 +98,13 @@ PackingAnalysis analyse_packing(const geometry::PeriodicCell& cell, const Gather
     };
   }
   a.lists = geometry::find_contacts(cell, atoms.positions, atoms.diameters, options);
+  if (atoms.adhesive_memory) {
+    // Within reach is not enough: only the pairs ppipe/jkr holds pull.
+    const std::vector<AtomPair>& memory = *atoms.adhesive_memory;
+    std::erase_if(a.lists.near_pairs, [&](const geometry::Contact& c) {
+      return !std::binary_search(memory.begin(), memory.end(), AtomPair{c.i, c.j});
+    });
+  }
 
   std::vector<geometry::Vec3> wrapped(n);
   for (std::size_t i = 0; i < n; ++i) wrapped[i] = cell.wrap(atoms.positions[i]);
@@ -115,8 +122,10 @@ PackingAnalysis analyse_packing(const geometry::PeriodicCell& cell, const Gather
   a.mean_coordination = geometry::mean_coordination_number(a.contact_counts);
   a.nonrattler_coordination =
       geometry::nonrattler_coordination_number(a.contact_counts, min_contacts);
-  a.nonrattler_coordination_pruned =
-      geometry::nonrattler_coordination_number_pruned(a.lists.contacts, n, min_contacts);
+  const geometry::PrunedNetwork pruned =
+      geometry::rattler_pruned_network(a.lists.contacts, n, min_contacts);
+  a.nonrattler_coordination_pruned = pruned.mean_coordination;
+  a.isostatic_excess = pruned.isostatic_excess;
   a.rattler_fraction = geometry::rattler_fraction(a.contact_counts, min_contacts);
   a.zero_contact_fraction = geometry::zero_contact_fraction(a.contact_counts);
   const auto overlaps = geometry::summarize_relative_overlaps(a.lists.contacts, atoms.diameters);

@@ -126,6 +126,34 @@ TEST(PackingMonitor, JkrPairsWithinTearOffAreBondedNotContacts) {
   EXPECT_NEAR(a.cundall, 1.0, 1e-12);
 }
 
+// The same pair at gap reach / 2, now with the pair style's contact memory:
+// a pair the memory does not hold never touched, and ppipe/jkr applies no
+// force to it (hysteresis, Fig. 2.1), so neither may the monitor; a held one
+// pulls as before. Guards against the geometric rule "within delta_c is
+// bonded" coming back for states gathered from LAMMPS.
+TEST(PackingMonitor, OnlyPairsInTheContactMemoryAreBonded) {
+  ContactSettings jkr = hertz();
+  jkr.model = ContactModel::Jkr;
+  jkr.surface_energy = 0.01;
+  const physics::JkrContact c{0.01, 0.25, 2.5};
+  const double reach = physics::jkr_critical_overlap(c);
+  const auto cell = geometry::PeriodicCell::cube(20.0);
+  auto atoms = atoms_at({{2, 2, 2}, {3 + 0.5 * reach, 2, 2}}, {1, 1});
+
+  atoms.adhesive_memory = std::vector<AtomPair>{};
+  const PackingAnalysis apart = analyse_packing(cell, atoms, jkr);
+  EXPECT_TRUE(apart.lists.near_pairs.empty());
+  EXPECT_TRUE(apart.bonded_force.empty());
+  EXPECT_EQ(apart.virial_pressure, 0.0);  // at rest, no force
+  for (const auto& f : apart.net_force) EXPECT_EQ(geometry::norm(f), 0.0);
+
+  atoms.adhesive_memory = std::vector<AtomPair>{{0, 1}};
+  const PackingAnalysis held = analyse_packing(cell, atoms, jkr);
+  ASSERT_EQ(held.bonded_force.size(), 1u);
+  EXPECT_NEAR(held.bonded_force[0], physics::jkr_normal_force(c, -0.5 * reach), 1e-15);
+  EXPECT_LT(held.virial_pressure, 0.0);  // tension
+}
+
 TEST(PackingMonitor, NonFiniteStateIsFlagged) {
   const auto cell = geometry::PeriodicCell::cube(10.0);
   auto atoms = atoms_at({{2, 2, 2}, {5, 5, 5}}, {1, 1});
