@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <utility>
+
+#include <boost/math/tools/roots.hpp>
 
 namespace ppipe::physics {
 
@@ -150,21 +154,23 @@ double jkr_contact_radius(const JkrContact& c, double overlap) {
   // Tear-off point: d(delta)/dy = 0 at y^3 = 1/6, where delta = -delta_c.
   const double y_tear = 1.0 / cube_root_of_six();
   if (target <= -1.0) return a0 * y_tear * y_tear;
-  // Start right of the root: for y >= 1 the quartic term dominates, so
-  // y^4 >= 3/2 max(target, 0) / 6^(1/3) guarantees a non-negative residual.
-  // Newton's method on a convex increasing function then descends
-  // monotonically onto the root without overshooting.
-  double y = std::max(1.0, std::sqrt(std::sqrt(1.5 * std::max(target, 0.0) / cube_root_of_six())));
-  for (int iteration = 0; iteration < 100; ++iteration) {
-    const double residual = normalised_overlap(y) - target;
-    const double slope = cube_root_of_six() * (8.0 * y * y * y - 4.0 / 3.0);
-    if (slope <= 0.0) break;  // reached the double root at the tear-off point
-    const double step = residual / slope;
-    // From the right every exact step is positive; once round-off makes it
-    // tiny or negative the root is reached (to ~1e-13 relative).
-    if (step <= 1e-13 * y) break;
-    y = std::max(y - step, y_tear);
-  }
+  // The root lies in [y_tear, y_high]: for y >= 1 the quartic term
+  // dominates, so y^4 >= 3/2 max(target, 0) / 6^(1/3) guarantees a
+  // non-negative residual there. Boost's Newton-Raphson on that bracket
+  // (it bisects where a step would leave it, or where the slope vanishes at
+  // the tear-off point's double root, near which it converges only
+  // linearly). This stays an iteration on purpose: it is the independent
+  // reference that jkr_closed_form.h's Ferrari root is tested against.
+  const double y_high =
+      std::max(1.0, std::sqrt(std::sqrt(1.5 * std::max(target, 0.0) / cube_root_of_six())));
+  const auto residual_and_slope = [target](double y) {
+    return std::make_pair(normalised_overlap(y) - target,
+                          cube_root_of_six() * (8.0 * y * y * y - 4.0 / 3.0));
+  };
+  std::uintmax_t iterations = 200;
+  const double y = boost::math::tools::newton_raphson_iterate(
+      residual_and_slope, y_high, y_tear, y_high, std::numeric_limits<double>::digits - 4,
+      iterations);
   return a0 * y * y;
 }
 

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 
 #include "stages/physics/distribution_quantiles.h"
 #include "stages/physics/sampling_statistics.h"
+#include "stages/physics/weighted_least_squares.h"
 
 namespace ppipe::physics {
 namespace {
@@ -32,34 +32,29 @@ std::size_t uniform_index(RandomStream& stream, std::size_t n) {
 
 // Thesis Sec. 4.2, Fig. 4.14: d_n = argmin_d |sigma^sim - d / sqrt(N)| and
 // d* = argmin_d |sigma^sim - d sigma^LMPM|, here as weighted least squares
-// through the origin: d = sum w o m / sum w m^2.
+// through the origin: d = sum w o m / sum w m^2, se(d) = s / sqrt(sum w m^2)
+// with s^2 = sum w (o - d m)^2 / (n - 1).
 ScaleFactorFit fit_scale_factor(const std::vector<double>& observed,
                                 const std::vector<double>& model,
                                 const std::vector<std::size_t>& replicates, FitWeighting weighting,
                                 double confidence) {
   require_points(observed.size(), model.size(), replicates.size(), "scale-factor fit");
   std::vector<double> weights;
-  double cross = 0.0, model_squares = 0.0;
   for (std::size_t i = 0; i < observed.size(); ++i) {
     if (!(model[i] > 0.0))
       throw std::invalid_argument("scale-factor fit: model values must be > 0");
     double w = replicate_weight(replicates[i], weighting);
     if (weighting == FitWeighting::Relative) w /= model[i] * model[i];
     weights.push_back(w);
-    cross += w * observed[i] * model[i];
-    model_squares += w * model[i] * model[i];
   }
+  // One column, the model: the fit through the origin.
+  const LeastSquaresFit wls = weighted_least_squares({model}, observed, weights);
   ScaleFactorFit fit;
   fit.points = observed.size();
-  fit.factor = cross / model_squares;
-  if (fit.points >= 2) {
-    double residual_squares = 0.0;
-    for (std::size_t i = 0; i < observed.size(); ++i) {
-      const double r = observed[i] - fit.factor * model[i];
-      residual_squares += weights[i] * r * r;
-    }
-    const double dof = static_cast<double>(fit.points - 1);
-    fit.standard_error = std::sqrt(residual_squares / dof / model_squares);
+  fit.factor = wls.coefficients[0];
+  if (!wls.standard_errors.empty()) {
+    const double dof = static_cast<double>(wls.degrees_of_freedom);
+    fit.standard_error = wls.standard_errors[0];
     // No interval from residuals that are all zero (as fit_power_law).
     if (fit.standard_error > 0.0) {
       fit.has_interval = true;
@@ -76,9 +71,9 @@ std::vector<double> inverse_square_roots(const std::vector<double>& particle_cou
 }
 
 // Weighted least squares of y = ln sigma on x = ln N (Draper & Smith,
-// Sec. 9.2): b = S_xy / S_xx about the weighted means, ln A = ybar - b xbar,
-// residual variance s^2 = sum w (y - ln A - b x)^2 / (n - 2),
-// se(b) = s / sqrt(S_xx).
+// Sec. 9.2; weighted_least_squares.h): b = S_xy / S_xx about the weighted
+// means, ln A = ybar - b xbar, residual variance
+// s^2 = sum w (y - ln A - b x)^2 / (n - 2), se(b) = s / sqrt(S_xx).
 PowerLawFit fit_power_law(const std::vector<double>& particle_counts,
                           const std::vector<double>& sigma,
                           const std::vector<std::size_t>& replicates, FitWeighting weighting,
@@ -94,31 +89,20 @@ PowerLawFit fit_power_law(const std::vector<double>& particle_counts,
     y.push_back(std::log(sigma[i]));
     w.push_back(replicate_weight(replicates[i], weighting));
   }
-  const double w_sum = std::accumulate(w.begin(), w.end(), 0.0);
-  double x_mean = 0.0, y_mean = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    x_mean += w[i] * x[i] / w_sum;
-    y_mean += w[i] * y[i] / w_sum;
-  }
-  double sxx = 0.0, sxy = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    sxx += w[i] * (x[i] - x_mean) * (x[i] - x_mean);
-    sxy += w[i] * (x[i] - x_mean) * (y[i] - y_mean);
-  }
-  if (!(sxx > 0.0)) throw std::invalid_argument("power-law fit: needs two different N");
+  // Columns 1 and ln N: ln sigma = ln A + b ln N.
+  const std::vector<double> ones(x.size(), 1.0);
+  bool two_different = false;
+  for (double value : x) two_different = two_different || value != x.front();
+  if (!two_different) throw std::invalid_argument("power-law fit: needs two different N");
+  const LeastSquaresFit wls = weighted_least_squares({ones, x}, y, w);
   PowerLawFit fit;
   fit.points = x.size();
-  fit.exponent = sxy / sxx;
-  fit.prefactor = std::exp(y_mean - fit.exponent * x_mean);
+  fit.exponent = wls.coefficients[1];
+  fit.prefactor = std::exp(wls.coefficients[0]);
   fit.reference_exponent = reference_exponent;
-  if (fit.points >= 3) {
-    double residual_squares = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const double r = y[i] - (y_mean + fit.exponent * (x[i] - x_mean));
-      residual_squares += w[i] * r * r;
-    }
-    const double dof = static_cast<double>(fit.points - 2);
-    fit.exponent_standard_error = std::sqrt(residual_squares / dof / sxx);
+  if (!wls.standard_errors.empty()) {
+    const double dof = static_cast<double>(wls.degrees_of_freedom);
+    fit.exponent_standard_error = wls.standard_errors[1];
     if (fit.exponent_standard_error > 0.0) {
       fit.has_interval = true;
       fit.exponent_confidence_interval =
