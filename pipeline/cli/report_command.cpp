@@ -2,6 +2,8 @@
 // the thesis's figures of a campaign as PNG and SVG with one HTML page
 // (docs/report.md). Reads the database and the stored artifacts; runs no
 // stage and writes nothing into the store.
+// `ppipe report --protocols CSV -o DIR`: the protocol benchmark's run time
+// against error, from the CSV of tests/bench/protocol_table.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include "pipeline/cli/commands.h"
 #include "pipeline/recipe.h"
 #include "pipeline/report/plot_program.h"
+#include "pipeline/report/protocol_figures.h"
 #include "pipeline/report/report_figures.h"
 #include "pipeline/report/report_source.h"
 #include "pipeline/report/report_writer.h"
@@ -28,6 +31,7 @@ struct ReportArguments {
   std::string store;
   std::vector<std::int64_t> scenes;
   std::string output;
+  std::string protocols;
 };
 
 bool inside(const fs::path& path, const fs::path& folder) {
@@ -39,7 +43,38 @@ bool inside(const fs::path& path, const fs::path& folder) {
   return true;
 }
 
+void check_output_folder(const std::string& output) {
+  if (fs::exists(output) && !fs::is_directory(output)) {
+    throw std::invalid_argument(output + " exists and is not a folder");
+  }
+}
+
+int protocol_report(const ReportArguments& args) {
+  check_output_folder(args.output);
+  const auto table = report::read_protocol_table(args.protocols);
+  const auto figures = report::protocol_figures(table, fs::path(args.protocols).filename().string());
+  report::GnuplotProgram gnuplot;
+  const auto summary = report::write_report(
+      figures, 0, "ppipe report: protocol benchmark",
+      fmt::format("Run time against error of the LAMMPS protocols, from {} (tools/bench/"
+                  "protocol_bench.sh; docs/performance.md). Drawn by ppipe report on {}.",
+                  args.protocols, pipeline::utc_now_iso8601()),
+      args.output, gnuplot);
+  std::printf("ppipe report: %zu figures drawn, %zu not computed: %s\n", summary.drawn,
+              summary.not_computed, (fs::path(args.output) / "index.html").c_str());
+  return kExitOk;
+}
+
 int report(const ReportArguments& args) {
+  if (!args.protocols.empty()) {
+    if (!args.recipe_or_store.empty()) {
+      throw std::invalid_argument("give a recipe or store, or --protocols, not both");
+    }
+    return protocol_report(args);
+  }
+  if (args.recipe_or_store.empty()) {
+    throw std::invalid_argument("give a recipe or a store (or --protocols FILE)");
+  }
   const fs::path given = args.recipe_or_store;
   fs::path store_dir;
   std::string campaign = args.campaign;
@@ -57,9 +92,7 @@ int report(const ReportArguments& args) {
     throw std::invalid_argument("the report folder " + args.output +
                                 " is inside the store; choose a folder outside it");
   }
-  if (fs::exists(args.output) && !fs::is_directory(args.output)) {
-    throw std::invalid_argument(args.output + " exists and is not a folder");
-  }
+  check_output_folder(args.output);
   report::ReportSource source(store_dir, campaign);
   const auto figures = report::report_figures(source, args.scenes);
   std::string components, swept;
@@ -85,19 +118,22 @@ void add_report_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ReportArguments>();
   CLI::App* command = app.add_subcommand(
       "report", "The thesis's figures of a campaign as PNG, SVG and one HTML page (runs nothing)");
-  command->add_option("recipe_or_store", args->recipe_or_store, "a recipe (YAML) or a store folder")
-      ->required();
+  command->add_option("recipe_or_store", args->recipe_or_store, "a recipe (YAML) or a store folder");
   command->add_option("--campaign", args->campaign,
                       "the campaign (default: the recipe's, or the store's only one)");
   command->add_option("--store", args->store, "with a recipe: its store (default: .ppipe/ beside it)");
   command->add_option("--scene", args->scenes,
                       "scene ids whose own figures to draw (default: the campaign's first)");
+  command->add_option("--protocols", args->protocols,
+                      "instead of a campaign: the protocol benchmark's CSV (protocol_table), "
+                      "drawn as run time against error per scene");
   command->add_option("-o,--output", args->output, "the folder to write (created if missing)")
       ->required();
   command->callback([args, &exit_code] {
     make_absolute(args->recipe_or_store);
     make_absolute(args->store);
     make_absolute(args->output);
+    make_absolute(args->protocols);
     exit_code = guarded("report", [&] { return report(*args); });
   });
 }

@@ -33,7 +33,8 @@
 #              protocol_table in build/tests/bench). Point it at a frozen
 #              copy of the binaries for a run that spans sessions: a
 #              rebuilt driver is a new key, and its runs start again.
-# Writes WORK_DIR/protocols.csv and WORK_DIR/protocols.md, and prints the table.
+# Writes WORK_DIR/protocols.csv and WORK_DIR/protocols.md, prints the table,
+# and draws WORK_DIR/figures/ (ppipe report --protocols).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 bin_dir=${PPIPE_BIN_DIR:-$here/build}
@@ -107,6 +108,8 @@ fast-adhW10k|{protocol: fast}|{protocol: fast, change_window: 10000}
 fast-adhT5|{protocol: fast}|{protocol: fast, timestep_fraction: 5}
 fast-adhT5W10k|{protocol: fast}|{protocol: fast, timestep_fraction: 5, change_window: 10000}
 fast-T3|{protocol: fast, timestep_fraction: 3}|{protocol: fast}
+fast-T3-adhT5W10k|{protocol: fast, timestep_fraction: 3}|{protocol: fast, timestep_fraction: 5, change_window: 10000}
+fast-P30-T3-adhT5W10k|{protocol: fast, precompression_pressure_factor: 30, timestep_fraction: 3}|{protocol: fast, timestep_fraction: 5, change_window: 10000}
 EOF
 }
 
@@ -145,3 +148,9 @@ done
 wait || true
 
 "$table" "$store/results.sqlite" "$work/protocols.csv" | tee "$work/protocols.md"
+# The run-time-against-error figures, with the report's own plotting
+# (docs/report.md); the current build's ppipe draws them (it runs nothing).
+report_ppipe=$here/build/ppipe
+[ -x "$report_ppipe" ] || report_ppipe=$ppipe
+"$report_ppipe" report --protocols "$work/protocols.csv" -o "$work/figures" ||
+  echo "the figures need a ppipe with report --protocols (tools/build.sh)" >&2
