@@ -34,6 +34,7 @@ add_library(ppipe_pipeline STATIC
   status_printer.cpp
   orchestrator.cpp
   workspace.cpp
+  read_only_database.cpp
   run_log.cpp
   dry_run.cpp
 )

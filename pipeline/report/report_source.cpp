@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "pipeline/read_only_database.h"
 #include "pipeline/results_database.h"
 #include "store/content_store.h"
 
@@ -19,24 +20,6 @@ std::string sql_literal(const std::string& text) {
   return quoted + "'";
 }
 
-namespace {
-
-std::unique_ptr<pipeline::SqliteConnection> open_untouched(const fs::path& file) {
-  const bool writer_present = fs::exists(file.string() + "-wal");
-  try {
-    auto connection =
-        writer_present ? std::make_unique<pipeline::SqliteConnection>(file, /*read_only=*/true)
-                       : std::make_unique<pipeline::SqliteConnection>(
-                             file, pipeline::SqliteConnection::Immutable{});
-    connection->scalar_int("PRAGMA user_version");  // SQLite reads the file only when asked
-    return connection;
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(pipeline::with_rebuild_hint(file, e.what()));
-  }
-}
-
-}  // namespace
-
 ReportSource::ReportSource(const fs::path& store_dir, const std::string& campaign)
     : store_dir_(store_dir) {
   if (!fs::exists(store_dir / "FORMAT")) {
@@ -49,7 +32,7 @@ ReportSource::ReportSource(const fs::path& store_dir, const std::string& campaig
                              " has no results.sqlite; `ppipe status RECIPE` or `ppipe query` "
                              "rebuilds it from the store");
   }
-  connection_ = open_untouched(database);
+  connection_ = pipeline::open_untouched(database);
   const std::int64_t version = connection_->scalar_int("PRAGMA user_version");
   if (version != pipeline::kDatabaseSchemaVersion) {
     throw std::runtime_error(fmt::format(
