@@ -337,6 +337,7 @@ RunSummary Orchestrator::run(const RunOptions& options) {
   while (!schedule.ready.empty() || !schedule.running.empty() || !blocked.empty()) {
     if (interrupt_requested()) {
       executor_.cancel_all();
+      summary.stopped = schedule.running.size();
       for (auto& [key, job] : schedule.running) {
         database_.record_failure(plan_.nodes[job.node], scene_ids_, RunStatus::Interrupted,
                                  "interrupted", {job.started_at, utc_now_iso8601(), 0.0, ""});
@@ -412,7 +413,7 @@ RunSummary Orchestrator::run(const RunOptions& options) {
   summary.skipped += schedule.skipped_groups;
   summary.not_started = schedule.ready.size() + blocked.size();
   for (std::size_t n = 0; n < count; ++n) {
-    if (schedule.state[n] == NodeState::Waiting && !summary.interrupted) ++summary.not_started;
+    if (schedule.state[n] == NodeState::Waiting) ++summary.not_started;
   }
   return summary;
 }

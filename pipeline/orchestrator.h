@@ -34,8 +34,11 @@ struct RunSummary {
   std::size_t ran = 0;
   std::size_t failed = 0;   // errors and physically invalid results
   std::size_t skipped = 0;  // not run because an input failed
-  std::size_t not_started = 0;  // left when the run stopped early
+  std::size_t stopped = 0;  // running when an interrupt stopped them
+  std::size_t not_started = 0;  // left when the run stopped early (failure or interrupt)
   bool interrupted = false;
+  // Every stage instance is counted once:
+  // ran + cached + failed + skipped + stopped + not_started == stages.
   // 0 all done, 1 a stage failed, 130 interrupted.
   int exit_code() const;
 };

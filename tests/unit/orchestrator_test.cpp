@@ -146,6 +146,25 @@ TEST_F(OrchestratorTest, KeepGoingRunsWhatDoesNotDependOnTheFailure) {
   EXPECT_EQ(count("SELECT COUNT(*) FROM results WHERE stage = 'third'"), 1);
 }
 
+// A rerun of a campaign whose stage failed: the failed stage is attempted
+// again and counted as failed only, never also as cached; cached is what
+// the store held, and the parts add up to the stages.
+TEST_F(OrchestratorTest, RerunOfAFailureCountsEveryStageOnce) {
+  RunOptions options;
+  options.keep_going = true;
+  const std::string yaml = fake_recipe("outputs: [third]\nsweep:\n  replicates: 2\nbeta: {fail: true}\n");
+  const auto first = run(yaml, options);
+  const auto again = run(yaml, options);
+  for (const auto& s : {first, again}) {
+    EXPECT_EQ(s.ran + s.cached + s.failed + s.skipped + s.stopped + s.not_started, s.stages);
+  }
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(again.failed, 2u);   // each replicate's second, attempted again
+  EXPECT_EQ(again.skipped, 2u);  // their thirds
+  EXPECT_EQ(again.cached, first.ran);
+  EXPECT_EQ(static_cast<std::int64_t>(again.cached), count("SELECT COUNT(*) FROM objects"));
+}
+
 TEST_F(OrchestratorTest, PhysicallyInvalidIsRecordedAsSuch) {
   const auto summary = run(fake_recipe("outputs: [second]\nbeta: {invalid: true}\n"));
   EXPECT_EQ(summary.failed, 1u);
@@ -371,6 +390,9 @@ TEST_F(OrchestratorFailureTest, NotStartedCountsWhatAStopLeft) {
   EXPECT_EQ(summary.skipped, 0u);
   EXPECT_EQ(summary.exit_code(), 1);
   EXPECT_EQ(started_, (std::vector<std::string>{"first", "first"}));
+  EXPECT_EQ(summary.ran + summary.cached + summary.failed + summary.skipped + summary.stopped +
+                summary.not_started,
+            summary.stages);
 }
 
 // Ctrl-C: the running jobs are cancelled and recorded as interrupted,
@@ -386,7 +408,8 @@ TEST_F(OrchestratorFailureTest, InterruptRecordsTheRunningJobsAsInterrupted) {
       const auto s = run_through<InterruptingExecutor>(
           fake_recipe("outputs: [second]\nsweep:\n  replicates: 3\n"), {});
       std::ofstream(report) << s.ran << " " << s.failed << " " << s.skipped << " "
-                            << s.not_started << " " << s.interrupted << " " << s.exit_code();
+                            << s.not_started << " " << s.interrupted << " " << s.exit_code()
+                            << " " << s.stopped << " " << s.stages << " " << s.cached;
       code = 0;
     } catch (...) {
     }
@@ -397,15 +420,20 @@ TEST_F(OrchestratorFailureTest, InterruptRecordsTheRunningJobsAsInterrupted) {
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 0);
   std::ifstream in(report);
-  std::size_t ran = 9, failed = 9, skipped = 9, not_started = 9;
+  std::size_t ran = 9, failed = 9, skipped = 9, not_started = 9, stopped = 9, stages = 0, cached = 9;
   int interrupted = 0, exit_code = 0;
-  in >> ran >> failed >> skipped >> not_started >> interrupted >> exit_code;
+  in >> ran >> failed >> skipped >> not_started >> interrupted >> exit_code >> stopped >> stages >>
+      cached;
   EXPECT_EQ(ran, 0u);
   EXPECT_EQ(failed, 0u);
   EXPECT_EQ(skipped, 0u);
-  // The third first was ready, not started; the seconds waiting on their
-  // inputs are not counted once interrupted.
-  EXPECT_EQ(not_started, 1u);
+  // Two firsts were running and are stopped; the third first was ready and
+  // the three seconds waited on their inputs: 4 not started. Every one of
+  // the 6 stages is counted once.
+  EXPECT_EQ(stopped, 2u);
+  EXPECT_EQ(not_started, 4u);
+  EXPECT_EQ(stages, 6u);
+  EXPECT_EQ(ran + cached + failed + skipped + stopped + not_started, stages);
   EXPECT_EQ(interrupted, 1);
   EXPECT_EQ(exit_code, 130);
   EXPECT_EQ(count("SELECT COUNT(*) FROM stage_runs WHERE stage = 'first' AND status = "
