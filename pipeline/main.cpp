@@ -4,6 +4,7 @@
 
 #include "pipeline/cli/commands.h"
 #include "pipeline/cli/lmpm_command.h"
+#include "pipeline/cli/subcommand_lookup.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"ppipe: in-silico packings of polydisperse powder blends"};
@@ -20,8 +21,12 @@ int main(int argc, char** argv) {
   ppipe::cli::add_report_command(app, exit_code);
   ppipe::cli::add_schema_command(app, exit_code);
   ppipe::cli::add_worker_command(app, exit_code);
+  const auto first = ppipe::cli::read_first_word(app, std::vector<std::string>(argv, argv + argc));
+  if (first.exit_code) return *first.exit_code;
+  std::vector<char*> words;
+  for (const auto& arg : first.args) words.push_back(const_cast<char*>(arg.c_str()));
   try {
-    app.parse(argc, argv);
+    app.parse(static_cast<int>(words.size()), words.data());
   } catch (const CLI::ParseError& error) {
     const int code = app.exit(error);
     // CLI11 uses 0 for --help and --version, non-zero for usage errors.
