@@ -28,10 +28,4 @@ Workspace open_workspace(const fs::path& store_dir) {
   return workspace;
 }
 
-fs::path store_dir_for(const fs::path& recipe_file, const std::string& store_option) {
-  if (!store_option.empty()) return store_option;
-  const fs::path parent = fs::absolute(recipe_file).parent_path();
-  return parent / ".ppipe";
-}
-
 }  // namespace ppipe::pipeline

@@ -23,8 +23,4 @@ struct Workspace {
 
 Workspace open_workspace(const std::filesystem::path& store_dir);
 
-// The store a recipe uses: --store if given, else .ppipe/ beside the recipe.
-std::filesystem::path store_dir_for(const std::filesystem::path& recipe_file,
-                                    const std::string& store_option);
-
 }  // namespace ppipe::pipeline

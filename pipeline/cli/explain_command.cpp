@@ -3,6 +3,8 @@
 
 #include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
+#include "pipeline/cli/stage_name.h"
+#include "pipeline/cli/store_location.h"
 #include "pipeline/plan.h"
 #include "pipeline/stage_key.h"
 #include "pipeline/workspace.h"
@@ -21,12 +23,12 @@ struct ExplainArguments {
 
 int explain(const ExplainArguments& args) {
   const auto recipe = pipeline::load_recipe(args.recipe, stages::default_registry());
-  auto workspace = pipeline::open_workspace(pipeline::store_dir_for(args.recipe, args.store));
+  const std::string stage_filter =
+      args.stage.empty() ? "" : resolve_stage_name(args.stage, stages::default_registry()).spec().name;
+  auto workspace =
+      pipeline::open_workspace(locate_store(args.store, args.recipe, StoreNeed::Existing));
   const auto plan = pipeline::make_plan(recipe, stages::default_registry());
   auto& db = workspace.database->connection();
-  if (!args.stage.empty() && !stages::default_registry().find(args.stage)) {
-    throw std::invalid_argument("no stage named '" + args.stage + "'");
-  }
 
   auto scene_id_of = db.prepare(
       "SELECT s.scene_id FROM scenes s JOIN campaigns c ON c.campaign_id = s.campaign_id "
@@ -45,7 +47,7 @@ int explain(const ExplainArguments& args) {
       const std::string& name = stage->spec().name;
       const auto it = plan.scene_nodes[scene.index].find(name);
       if (it == plan.scene_nodes[scene.index].end()) continue;
-      if (!args.stage.empty() && name != args.stage) continue;
+      if (!stage_filter.empty() && name != stage_filter) continue;
       any = true;
       const auto& node = plan.nodes[it->second];
       const std::string who = scene_id >= 0 ? fmt::format("scene {}", scene_id)
@@ -90,9 +92,10 @@ void add_explain_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ExplainArguments>();
   CLI::App* command = app.add_subcommand("explain", "Why each stage will run: which key field changed");
   command->add_option("recipe", args->recipe, "the recipe (YAML)")->required();
-  command->add_option("--store", args->store, "the store folder (default: .ppipe/ beside the recipe)");
+  command->add_option("--store", args->store, "the store folder (default: $PPIPE_STORE, else .ppipe/ beside the recipe)");
   command->add_option("--scene", args->scene, "only this scene id");
-  command->add_option("--stage", args->stage, "only this stage");
+  command->add_option("--stage", args->stage,
+                      "only this stage (its name, recipe section or output name)");
   command->callback([args, &exit_code] {
     make_absolute(args->recipe);
     make_absolute(args->store);

@@ -8,6 +8,8 @@
 #include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/cli/export_output.h"
+#include "pipeline/cli/stage_name.h"
+#include "pipeline/cli/store_location.h"
 #include "pipeline/workspace.h"
 #include "stages/particle_export.h"
 #include "store/atomic_dir.h"
@@ -23,7 +25,7 @@ struct ExportArguments {
   std::string stage;
   std::string format = "lammps-data";
   std::string output;
-  std::string store = ".ppipe";
+  std::string store;
 };
 
 std::string key_for(const ExportArguments& args, pipeline::Workspace& workspace) {
@@ -45,11 +47,10 @@ std::string key_for(const ExportArguments& args, pipeline::Workspace& workspace)
   return query.column_text(0);
 }
 
-int export_particles(const ExportArguments& args) {
-  if (!fs::exists(fs::path(args.store) / "FORMAT")) {
-    throw std::invalid_argument("no store at " + args.store + " (use --store DIR)");
-  }
-  auto workspace = pipeline::open_workspace(args.store);
+int export_particles(const ExportArguments& given) {
+  ExportArguments args = given;
+  args.stage = resolve_stage_name(given.stage, stages::default_registry()).spec().name;
+  auto workspace = pipeline::open_workspace(locate_store(args.store, "", StoreNeed::Existing));
   const std::string key = key_for(args, workspace);
   if (workspace.store->lookup(key) != store::LookupResult::Valid) {
     throw std::invalid_argument("no valid stored result " + key + " (run the campaign first)");
@@ -83,11 +84,13 @@ void add_export_command(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand(
       "export", "Write a stage's particles as a LAMMPS data file (OVITO opens it) or CSV");
   command->add_option("scene_or_key", args->what, "a scene id, or a result key")->required();
-  command->add_option("--stage", args->stage, "the stage whose particles to write")->required();
+  command->add_option("--stage", args->stage, "the stage whose particles to write (its name, recipe section or output name)")->required();
   command->add_option("--format", args->format, "lammps-data or csv")
       ->check(CLI::IsMember({"lammps-data", "csv"}))->capture_default_str();
   command->add_option("-o,--output", args->output, "the file to write (default: standard output)");
-  command->add_option("--store", args->store, "the store folder")->capture_default_str();
+  command->add_option("--store", args->store,
+                      "the store folder (default: $PPIPE_STORE, else the nearest .ppipe at or "
+                      "above the current folder)");
   command->callback([args, &exit_code] {
     make_absolute(args->output);
     make_absolute(args->store);

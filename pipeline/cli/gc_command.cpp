@@ -15,6 +15,7 @@
 #include "pipeline/campaign_manifest.h"
 #include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
+#include "pipeline/cli/store_location.h"
 #include "pipeline/slurm/slurm_job_record.h"
 #include "pipeline/workspace.h"
 #include "store/file_lock.h"
@@ -26,7 +27,7 @@ namespace ppipe::cli {
 namespace {
 
 struct GcArguments {
-  std::string store = ".ppipe";
+  std::string store;
   bool dry_run = false;
   bool yes = false;
 };
@@ -90,10 +91,9 @@ std::uintmax_t folder_bytes(const fs::path& dir) {
   return bytes;
 }
 
-int collect_garbage(const GcArguments& args) {
-  if (!fs::exists(fs::path(args.store) / "FORMAT")) {
-    throw std::invalid_argument("no store at " + args.store + " (use --store DIR)");
-  }
+int collect_garbage(const GcArguments& given) {
+  GcArguments args = given;
+  args.store = locate_store(given.store, "", StoreNeed::Existing).string();
   // Every `ppipe run` holds this lock shared for its whole life: an object
   // no campaign references yet may be one a running campaign is about to
   // use, so nothing is collected while any runs. Taken before the database
@@ -178,7 +178,9 @@ int collect_garbage(const GcArguments& args) {
 void add_gc_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<GcArguments>();
   CLI::App* command = app.add_subcommand("gc", "Remove store objects that no campaign references");
-  command->add_option("--store", args->store, "the store folder")->capture_default_str();
+  command->add_option("--store", args->store,
+                      "the store folder (default: $PPIPE_STORE, else the nearest .ppipe at or "
+                      "above the current folder)");
   command->add_flag("--dry-run", args->dry_run, "only list what would be removed");
   command->add_flag("-y,--yes", args->yes, "remove without asking");
   command->callback([args, &exit_code] {

@@ -1,13 +1,18 @@
-// `ppipe query "SQL"`: read-only SQL on the results database.
+// `ppipe query "SQL"` or `ppipe query -f FILE|-`: read-only SQL on the
+// results database.
 #include <sqlite3.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <set>
 
 #include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
+#include "pipeline/cli/store_location.h"
 #include "pipeline/cli/table_printer.h"
-#include "pipeline/results_database.h"
-#include "pipeline/workspace.h"
+#include "pipeline/read_only_database.h"
 
 namespace ppipe::cli {
 
@@ -15,30 +20,48 @@ namespace {
 
 struct QueryArguments {
   std::string sql;
-  std::string store = ".ppipe";
+  std::string sql_file;  // -f: a file, or "-" for standard input
+  std::string store;
   bool csv = false;
   bool json = false;
 };
 
-int query(const QueryArguments& args) {
-  const auto database_file = std::filesystem::path(args.store) / "results.sqlite";
-  if (!std::filesystem::exists(database_file)) {
-    if (!std::filesystem::exists(std::filesystem::path(args.store) / "FORMAT")) {
-      throw std::invalid_argument("no store at " + args.store + " (use --store DIR)");
+std::string sql_text(const QueryArguments& args) {
+  if (args.sql_file.empty()) return args.sql;
+  if (args.sql_file == "-") {
+    return std::string(std::istreambuf_iterator<char>(std::cin), {});
+  }
+  if (std::filesystem::is_directory(args.sql_file)) {
+    throw std::invalid_argument("-f " + args.sql_file + ": it is a folder, not a file of SQL");
+  }
+  std::ifstream in(args.sql_file, std::ios::binary);
+  if (!in) throw std::invalid_argument("-f " + args.sql_file + ": cannot read it");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// A JSON object holds each name once: a second column of the same name
+// would silently replace the first.
+void require_distinct_columns(const std::vector<std::string>& columns) {
+  std::set<std::string> seen;
+  for (const auto& name : columns) {
+    if (!seen.insert(name).second) {
+      throw std::invalid_argument("--json: the column name '" + name +
+                                  "' appears twice in the result; give one of them another "
+                                  "name with AS (e.g. SELECT a.value AS value_a, b.value AS "
+                                  "value_b ...)");
     }
-    pipeline::open_workspace(args.store);  // rebuilds the missing database
   }
+}
+
+int query(const QueryArguments& args) {
+  const std::string sql = sql_text(args);
+  const auto store = locate_store(args.store, "", StoreNeed::Existing);
   // Opened read-only: SQLite itself refuses any write, whatever the SQL.
-  pipeline::SqliteConnection connection(database_file, /*read_only=*/true);
-  try {
-    connection.scalar_int("PRAGMA user_version");  // SQLite reads the file only when asked
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(pipeline::with_rebuild_hint(database_file, e.what()));
-  }
+  const auto connection = pipeline::open_results_for_reading(store);
   const char* tail = nullptr;
   sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(connection.handle(), args.sql.c_str(), -1, &raw, &tail) != SQLITE_OK) {
-    throw std::invalid_argument(std::string("SQL error: ") + sqlite3_errmsg(connection.handle()));
+  if (sqlite3_prepare_v2(connection->handle(), sql.c_str(), -1, &raw, &tail) != SQLITE_OK) {
+    throw std::invalid_argument(std::string("SQL error: ") + sqlite3_errmsg(connection->handle()));
   }
   sqlite3_finalize(raw);
   // Empty, blank or comment-only SQL prepares to no statement at all.
@@ -46,12 +69,13 @@ int query(const QueryArguments& args) {
   if (tail && std::string(tail).find_first_not_of(" \t\r\n;") != std::string::npos) {
     throw std::invalid_argument("one SQL statement at a time");
   }
-  auto statement = connection.prepare(args.sql);
+  auto statement = connection->prepare(sql);
   if (!statement.read_only()) {
     throw std::invalid_argument("refused: ppipe query only reads; this statement would write");
   }
   ResultTable table;
   for (int c = 0; c < statement.column_count(); ++c) table.columns.push_back(statement.column_name(c));
+  if (args.json) require_distinct_columns(table.columns);
   try {
     while (statement.step()) {
       std::vector<pipeline::SqlValue> row;
@@ -71,13 +95,24 @@ int query(const QueryArguments& args) {
 void add_query_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<QueryArguments>();
   CLI::App* command = app.add_subcommand("query", "Read-only SQL on the results database");
-  command->add_option("sql", args->sql, "one SELECT statement (tables: docs/database.md)")->required();
-  command->add_option("--store", args->store, "the store folder")->capture_default_str();
+  auto* sql = command->add_option("sql", args->sql, "one SELECT statement (tables: docs/database.md)");
+  command->add_option("-f,--file", args->sql_file, "read the SQL from FILE, or from standard input with -")
+      ->excludes(sql);
+  command->add_option("--store", args->store,
+                      "the store folder (default: $PPIPE_STORE, else the nearest .ppipe at or "
+                      "above the current folder)");
   auto* csv = command->add_flag("--csv", args->csv, "print CSV");
-  command->add_flag("--json", args->json, "print a JSON list of objects")->excludes(csv);
-  command->callback([args, &exit_code] {
+  command->add_flag("--json", args->json, "print a JSON list of objects, columns in SELECT order")
+      ->excludes(csv);
+  command->callback([args, sql, &exit_code] {
     make_absolute(args->store);
-    exit_code = guarded("query", [&] { return query(*args); });
+    make_absolute(args->sql_file);
+    exit_code = guarded("query", [&] {
+      if (sql->count() == 0 && args->sql_file.empty()) {
+        throw std::invalid_argument("no SQL given: pass it as an argument, or -f FILE (- for standard input)");
+      }
+      return query(*args);
+    });
   });
 }
 

@@ -8,6 +8,7 @@
 
 #include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
+#include "pipeline/cli/store_location.h"
 #include "pipeline/recipe.h"
 #include "pipeline/report/plot_program.h"
 #include "pipeline/report/report_figures.h"
@@ -48,7 +49,7 @@ int report(const ReportArguments& args) {
   } else if (fs::exists(given)) {
     // A recipe: its campaign, in the store it runs in.
     const auto recipe = pipeline::load_recipe(given, stages::default_registry());
-    store_dir = pipeline::store_dir_for(given, args.store);
+    store_dir = locate_store(args.store, given.string(), StoreNeed::Existing);
     if (campaign.empty()) campaign = recipe.campaign;
   } else {
     throw std::invalid_argument("no recipe or store at " + given.string());
@@ -89,7 +90,7 @@ void add_report_command(CLI::App& app, int& exit_code) {
       ->required();
   command->add_option("--campaign", args->campaign,
                       "the campaign (default: the recipe's, or the store's only one)");
-  command->add_option("--store", args->store, "with a recipe: its store (default: .ppipe/ beside it)");
+  command->add_option("--store", args->store, "with a recipe: its store (default: $PPIPE_STORE, else .ppipe/ beside it)");
   command->add_option("--scene", args->scenes,
                       "scene ids whose own figures to draw (default: the campaign's first)");
   command->add_option("-o,--output", args->output, "the folder to write (created if missing)")

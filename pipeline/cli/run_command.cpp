@@ -7,9 +7,10 @@
 #include <memory>
 #include <thread>
 
-#include "pipeline/cli/absolute_paths.h"
 #include "pipeline/campaign_owner.h"
+#include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
+#include "pipeline/cli/store_location.h"
 #include "pipeline/dry_run.h"
 #include "pipeline/interrupt.h"
 #include "pipeline/local_executor.h"
@@ -62,6 +63,11 @@ std::string slurm_job_name(const std::string& campaign) {
 }
 
 int print_dry_run(const pipeline::Recipe& recipe, const std::filesystem::path& store_dir) {
+  // A dry run of a campaign that never ran is a plan of everything; it
+  // says there is no store yet, and creates none.
+  if (!std::filesystem::exists(store_dir / "FORMAT")) {
+    std::fprintf(stderr, "ppipe: no store at %s yet; a run would create it\n", store_dir.c_str());
+  }
   const auto report = pipeline::dry_run(recipe, stages::default_registry(), store_dir);
   std::printf("%s: %zu scenes, %zu stages: %zu cached, %zu to run\n", recipe.campaign.c_str(),
               report.scenes, report.stages, report.cached, report.to_run.size());
@@ -75,7 +81,7 @@ int run(const RunArguments& args) {
   const auto recipe = pipeline::load_recipe(args.recipe, stages::default_registry());
   pipeline::ExecutorKind kind = recipe.execution.executor;
   if (!args.executor.empty()) kind = *pipeline::executor_kind_from_name(args.executor);
-  const std::filesystem::path store_dir = pipeline::store_dir_for(args.recipe, args.store);
+  const std::filesystem::path store_dir = locate_store(args.store, args.recipe, StoreNeed::MayCreate);
   pipeline::check_campaign_owner(store_dir, recipe.campaign, recipe.file, args.replace);
   if (args.dry_run) return print_dry_run(recipe, store_dir);
   std::unique_ptr<pipeline::SlurmCommandClient> slurm;
@@ -134,8 +140,11 @@ int run(const RunArguments& args) {
   std::string line = fmt::format("ppipe: {} ran, {} cached, {} failed", summary.ran,
                                  summary.cached, summary.failed);
   if (summary.skipped) line += fmt::format(", {} skipped", summary.skipped);
+  if (summary.stopped) line += fmt::format(", {} interrupted", summary.stopped);
   if (summary.not_started) line += fmt::format(", {} not started", summary.not_started);
-  line += fmt::format(" ({:.1f} s)", seconds);
+  // The total the parts add up to: a cached stage is one the store already
+  // held, never a failed one (docs/cli.md, "run").
+  line += fmt::format(" ({} stages, {:.1f} s)", summary.stages, seconds);
   if (summary.interrupted) line += "; interrupted: run the same command again to resume";
   std::printf("%s\n", line.c_str());
   return summary.exit_code();
@@ -148,7 +157,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand(
       "run", "Run a campaign: plan it, run what the store lacks, record every result");
   command->add_option("recipe", args->recipe, "the recipe (YAML)")->required();
-  command->add_option("--store", args->store, "the store folder (default: .ppipe/ beside the recipe)");
+  command->add_option("--store", args->store, "the store folder (default: $PPIPE_STORE, else .ppipe/ beside the recipe)");
   command->add_option("-j,--jobs", args->jobs,
                       "parallel stage slots (default: the number of cores); with Slurm, the "
                       "most jobs in flight (default: execution.max_jobs_in_flight)");

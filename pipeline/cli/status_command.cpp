@@ -6,6 +6,7 @@
 
 #include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
+#include "pipeline/cli/store_location.h"
 #include "pipeline/cli/table_printer.h"
 #include "pipeline/plan.h"
 #include "pipeline/workspace.h"
@@ -25,7 +26,8 @@ struct Counts {
 
 int status(const StatusArguments& args) {
   const auto recipe = pipeline::load_recipe(args.recipe, stages::default_registry());
-  auto workspace = pipeline::open_workspace(pipeline::store_dir_for(args.recipe, args.store));
+  auto workspace =
+      pipeline::open_workspace(locate_store(args.store, args.recipe, StoreNeed::Existing));
   const auto plan = pipeline::make_plan(recipe, stages::default_registry());
   auto& db = workspace.database->connection();
 
@@ -96,7 +98,7 @@ void add_status_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<StatusArguments>();
   CLI::App* command = app.add_subcommand("status", "Done, cached, failed and pending stages of a campaign");
   command->add_option("recipe", args->recipe, "the recipe (YAML)")->required();
-  command->add_option("--store", args->store, "the store folder (default: .ppipe/ beside the recipe)");
+  command->add_option("--store", args->store, "the store folder (default: $PPIPE_STORE, else .ppipe/ beside the recipe)");
   command->callback([args, &exit_code] {
     make_absolute(args->recipe);
     make_absolute(args->store);

@@ -20,7 +20,9 @@ namespace {
 
 using stages::csv_field;
 
-nlohmann::json json_value(const pipeline::SqlValue& value) {
+// ordered_json: an object keeps its keys in insertion order, which is the
+// SELECT's column order (nlohmann::json would sort them by name).
+nlohmann::ordered_json json_value(const pipeline::SqlValue& value) {
   if (std::holds_alternative<std::nullptr_t>(value)) return nullptr;
   if (auto i = std::get_if<std::int64_t>(&value)) return *i;
   if (auto d = std::get_if<double>(&value)) return *d;
@@ -31,9 +33,9 @@ nlohmann::json json_value(const pipeline::SqlValue& value) {
 
 void print_table(std::FILE* out, const ResultTable& table, TableFormat format) {
   if (format == TableFormat::Json) {
-    nlohmann::json rows = nlohmann::json::array();
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (const auto& row : table.rows) {
-      nlohmann::json object = nlohmann::json::object();
+      nlohmann::ordered_json object = nlohmann::ordered_json::object();
       for (std::size_t c = 0; c < table.columns.size(); ++c) {
         object[table.columns[c]] = json_value(row[c]);
       }

@@ -133,7 +133,8 @@ TEST(BadInput, DamagedDatabaseSaysDeletingItRebuildsIt) {
                            "command again\n";
   const auto run = ppipe({"run", recipe.string()});
   EXPECT_EQ(run.exit_code, 3);
-  EXPECT_EQ(run.err, "ppipe run: " + hint);
+  // The store was found beside the recipe: a line says which, then the error.
+  EXPECT_EQ(run.err, "ppipe: store " + (dir / ".ppipe").string() + "\nppipe run: " + hint);
   const auto query = ppipe({"query", "--store", (dir / ".ppipe").string(), "SELECT 1"});
   EXPECT_EQ(query.exit_code, 3);
   EXPECT_EQ(query.err, "ppipe query: " + hint);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <regex>
 #include <string>
 #include <vector>
@@ -51,10 +52,15 @@ inline std::filesystem::path write_recipe(const TempDir& dir, const std::string&
   return file;
 }
 
-inline ProcessResult ppipe(const std::vector<std::string>& args) {
+// The binary as a user runs it; PPIPE_STORE from the test's own
+// environment is removed, so the store is found by the rule (docs/cli.md,
+// "Finding the store") from the arguments alone. `setup` sets the folder,
+// stdin and environment.
+inline ProcessResult ppipe(const std::vector<std::string>& args, ProcessSetup setup = {}) {
   std::vector<std::string> argv = {kPpipe};
   argv.insert(argv.end(), args.begin(), args.end());
-  return run_process(argv);
+  setup.unset.push_back("PPIPE_STORE");
+  return run_process(argv, setup);
 }
 
 // "ppipe: 3 ran, 5 cached, ..." -> 3
@@ -64,6 +70,30 @@ inline int stages_ran(const std::string& out) {
     return std::stoi(match[1]);
   }
   return -1;
+}
+
+inline std::string text_of(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Every entry below `root`: a regular file by its bytes, a link by its
+// target, a folder by its name. Equal before and after a command that
+// only looks.
+inline std::map<std::string, std::string> snapshot(const std::filesystem::path& root) {
+  namespace fs = std::filesystem;
+  std::map<std::string, std::string> entries;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    const std::string name = fs::relative(entry.path(), root).string();
+    if (entry.is_symlink()) {
+      entries[name] = "link " + fs::read_symlink(entry.path()).string();
+    } else if (entry.is_regular_file()) {
+      entries[name] = "file " + text_of(entry.path());
+    } else {
+      entries[name] = "folder";
+    }
+  }
+  return entries;
 }
 
 // Every result of the store as CSV, in a fixed order.

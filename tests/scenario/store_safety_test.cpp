@@ -18,28 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string text_of(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-// Every entry below `root`: a regular file by its bytes, a link by its
-// target, a folder by its name.
-std::map<std::string, std::string> snapshot(const fs::path& root) {
-  std::map<std::string, std::string> entries;
-  for (const auto& entry : fs::recursive_directory_iterator(root)) {
-    const std::string name = fs::relative(entry.path(), root).string();
-    if (entry.is_symlink()) {
-      entries[name] = "link " + fs::read_symlink(entry.path()).string();
-    } else if (entry.is_regular_file()) {
-      entries[name] = "file " + text_of(entry.path());
-    } else {
-      entries[name] = "folder";
-    }
-  }
-  return entries;
-}
-
 fs::path only_manifest(const fs::path& store) {
   std::vector<fs::path> files;
   for (const auto& f : fs::directory_iterator(store / "campaigns")) files.push_back(f.path());

@@ -27,14 +27,14 @@ std::string slurp(const std::filesystem::path& file) {
 }  // namespace
 
 pid_t start_process(const std::vector<std::string>& argv, const std::filesystem::path& out_file,
-                    const std::filesystem::path& err_file) {
+                    const std::filesystem::path& err_file, const std::filesystem::path& stdin_file) {
   std::vector<std::string> copy = argv;
   std::vector<char*> args;
   for (auto& a : copy) args.push_back(a.data());
   args.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, stdin_file.c_str(), O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_file.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_file.c_str(),
@@ -60,14 +60,25 @@ ProcessResult wait_process(pid_t pid, const std::filesystem::path& out_file,
 
 ProcessResult run_process(const std::vector<std::string>& argv,
                           const std::filesystem::path& working_dir) {
+  ProcessSetup setup;
+  setup.working_dir = working_dir;
+  return run_process(argv, setup);
+}
+
+ProcessResult run_process(const std::vector<std::string>& argv, const ProcessSetup& setup) {
   TempDir capture;
   std::vector<std::string> command = argv;
-  if (!working_dir.empty()) {
+  if (!setup.working_dir.empty() || !setup.unset.empty() || !setup.set.empty()) {
     // posix_spawn has no portable chdir action in glibc 2.36's headers:
-    // run through env -C, which changes directory and execs (no shell).
-    command.insert(command.begin(), {"/usr/bin/env", "-C", working_dir.string()});
+    // run through env, which changes directory and the environment and
+    // execs (no shell).
+    std::vector<std::string> prefix = {"/usr/bin/env"};
+    if (!setup.working_dir.empty()) prefix.insert(prefix.end(), {"-C", setup.working_dir.string()});
+    for (const auto& name : setup.unset) prefix.insert(prefix.end(), {"-u", name});
+    for (const auto& [name, value] : setup.set) prefix.push_back(name + "=" + value);
+    command.insert(command.begin(), prefix.begin(), prefix.end());
   }
-  const pid_t pid = start_process(command, capture / "out", capture / "err");
+  const pid_t pid = start_process(command, capture / "out", capture / "err", setup.stdin_file);
   return wait_process(pid, capture / "out", capture / "err");
 }
 

@@ -21,9 +21,20 @@ struct ProcessResult {
 ProcessResult run_process(const std::vector<std::string>& argv,
                           const std::filesystem::path& working_dir = {});
 
-// Starts argv with stdout/stderr to the given files; returns the pid.
+// Where and with what a process runs, beyond its arguments.
+struct ProcessSetup {
+  std::filesystem::path working_dir;                        // empty: this process's
+  std::filesystem::path stdin_file = "/dev/null";
+  std::vector<std::string> unset;                           // variables removed
+  std::vector<std::pair<std::string, std::string>> set;     // variables set
+};
+ProcessResult run_process(const std::vector<std::string>& argv, const ProcessSetup& setup);
+
+// Starts argv with stdout/stderr to the given files (stdin from
+// `stdin_file`); returns the pid.
 pid_t start_process(const std::vector<std::string>& argv, const std::filesystem::path& out_file,
-                    const std::filesystem::path& err_file);
+                    const std::filesystem::path& err_file,
+                    const std::filesystem::path& stdin_file = "/dev/null");
 ProcessResult wait_process(pid_t pid, const std::filesystem::path& out_file,
                            const std::filesystem::path& err_file);
 
