@@ -35,6 +35,7 @@ add_library(ppipe_pipeline STATIC
   orchestrator.cpp
   workspace.cpp
   read_only_database.cpp
+  campaign_state.cpp
   run_log.cpp
   dry_run.cpp
 )

@@ -71,6 +71,7 @@ TEST(StoreLocation, CommandsThatOnlyLookCreateNoStore) {
   here.working_dir = dir.path();
   const std::vector<std::vector<std::string>> commands = {
       {"status", recipe.string()},
+      {"status", recipe.string(), "--json"},
       {"explain", recipe.string()},
       {"query", "SELECT 1"},
       {"gc", "--dry-run"},
