@@ -83,7 +83,7 @@ TEST(Cli, ExplainNamesTheChangedParameter) {
   const auto recipe = write_recipe(dir, small_recipe(1, 100));
   ASSERT_EQ(ppipe({"run", recipe.string()}).exit_code, 0);
   write_recipe(dir, small_recipe(1, 100, "0.1"));
-  const auto explained = ppipe({"explain", recipe.string(), "--scene", "1"});
+  const auto explained = ppipe({"explain", recipe.string(), "--scene", "1", "--all"});
   ASSERT_EQ(explained.exit_code, 0) << explained.err;
   EXPECT_NE(explained.out.find("sample scene 1: up to date"), std::string::npos) << explained.out;
   EXPECT_NE(explained.out.find("place scene 1: will run:\n    placement.phi0: 0.05 -> 0.1\n"),

@@ -93,5 +93,34 @@ TEST(StoreLocation, CommandsThatOnlyLookCreateNoStore) {
   EXPECT_FALSE(fs::exists(dir / "report"));
 }
 
+// A store with a failure in it, and every looking command with every new
+// flag: not one byte of the store changes.
+TEST(StoreLocation, CommandsThatOnlyLookWriteNothing) {
+  TempDir dir;
+  const auto recipe = write_recipe(dir, small_recipe(1, 100, "0.6"));  // place fails
+  ASSERT_EQ(ppipe({"run", recipe.string(), "-k"}).exit_code, 1);
+  const fs::path store = dir / ".ppipe";
+  std::ofstream(dir / "q.sql") << "SELECT scene_id, stage, status FROM stage_runs ORDER BY 1, 2";
+  const auto before = snapshot(store);
+  const std::vector<std::vector<std::string>> commands = {
+      {"status", recipe.string()},
+      {"status", recipe.string(), "--scenes"},
+      {"status", recipe.string(), "--failed"},
+      {"status", recipe.string(), "--scenes", "--failed"},
+      {"status", recipe.string(), "--json"},
+      {"explain", recipe.string()},
+      {"explain", recipe.string(), "--all", "--stage", "placement"},
+      {"query", "--store", store.string(), "--json", "-f", (dir / "q.sql").string()},
+      {"query", "--store", store.string(), "SELECT COUNT(*) FROM results"},
+      {"run", recipe.string(), "--dry-run"},
+      {"gc", "--store", store.string(), "--dry-run"},
+  };
+  for (const auto& command : commands) {
+    const auto result = ppipe(command);
+    EXPECT_LE(result.exit_code, 1) << command[0] << ": " << result.err;
+    EXPECT_EQ(snapshot(store), before) << command[0] << " " << command.back() << " wrote";
+  }
+}
+
 }  // namespace
 }  // namespace ppipe::testing
