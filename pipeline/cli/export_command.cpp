@@ -84,7 +84,10 @@ void add_export_command(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand(
       "export", "Write a stage's particles as a LAMMPS data file (OVITO opens it) or CSV");
   command->add_option("scene_or_key", args->what, "a scene id, or a result key")->required();
-  command->add_option("--stage", args->stage, "the stage whose particles to write (its name, recipe section or output name)")->required();
+  command->add_option("--stage", args->stage,
+                      "the stage whose particles to write (its name, recipe section or output "
+                      "name)")
+      ->required();
   command->add_option("--format", args->format, "lammps-data or csv")
       ->check(CLI::IsMember({"lammps-data", "csv"}))->capture_default_str();
   command->add_option("-o,--output", args->output, "the file to write (default: standard output)");

@@ -95,8 +95,11 @@ int query(const QueryArguments& args) {
 void add_query_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<QueryArguments>();
   CLI::App* command = app.add_subcommand("query", "Read-only SQL on the results database");
-  auto* sql = command->add_option("sql", args->sql, "one SELECT statement (tables: docs/database.md)");
-  command->add_option("-f,--file", args->sql_file, "read the SQL from FILE, or from standard input with -")
+  auto* sql =
+      command->add_option("sql", args->sql, "one SELECT statement (tables: docs/database.md)");
+  command
+      ->add_option("-f,--file", args->sql_file,
+                   "read the SQL from FILE, or from standard input with -")
       ->excludes(sql);
   command->add_option("--store", args->store,
                       "the store folder (default: $PPIPE_STORE, else the nearest .ppipe at or "
@@ -109,7 +112,8 @@ void add_query_command(CLI::App& app, int& exit_code) {
     make_absolute(args->sql_file);
     exit_code = guarded("query", [&] {
       if (sql->count() == 0 && args->sql_file.empty()) {
-        throw std::invalid_argument("no SQL given: pass it as an argument, or -f FILE (- for standard input)");
+        throw std::invalid_argument(
+            "no SQL given: pass it as an argument, or -f FILE (- for standard input)");
       }
       return query(*args);
     });

@@ -90,7 +90,8 @@ void add_report_command(CLI::App& app, int& exit_code) {
       ->required();
   command->add_option("--campaign", args->campaign,
                       "the campaign (default: the recipe's, or the store's only one)");
-  command->add_option("--store", args->store, "with a recipe: its store (default: $PPIPE_STORE, else .ppipe/ beside it)");
+  command->add_option("--store", args->store,
+                      "with a recipe: its store (default: $PPIPE_STORE, else .ppipe/ beside it)");
   command->add_option("--scene", args->scenes,
                       "scene ids whose own figures to draw (default: the campaign's first)");
   command->add_option("-o,--output", args->output, "the folder to write (created if missing)")

@@ -81,7 +81,8 @@ int run(const RunArguments& args) {
   const auto recipe = pipeline::load_recipe(args.recipe, stages::default_registry());
   pipeline::ExecutorKind kind = recipe.execution.executor;
   if (!args.executor.empty()) kind = *pipeline::executor_kind_from_name(args.executor);
-  const std::filesystem::path store_dir = locate_store(args.store, args.recipe, StoreNeed::MayCreate);
+  const std::filesystem::path store_dir =
+      locate_store(args.store, args.recipe, StoreNeed::MayCreate);
   pipeline::check_campaign_owner(store_dir, recipe.campaign, recipe.file, args.replace);
   if (args.dry_run) return print_dry_run(recipe, store_dir);
   std::unique_ptr<pipeline::SlurmCommandClient> slurm;
@@ -157,7 +158,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand(
       "run", "Run a campaign: plan it, run what the store lacks, record every result");
   command->add_option("recipe", args->recipe, "the recipe (YAML)")->required();
-  command->add_option("--store", args->store, "the store folder (default: $PPIPE_STORE, else .ppipe/ beside the recipe)");
+  command->add_option("--store", args->store,
+                      "the store folder (default: $PPIPE_STORE, else .ppipe/ beside the recipe)");
   command->add_option("-j,--jobs", args->jobs,
                       "parallel stage slots (default: the number of cores); with Slurm, the "
                       "most jobs in flight (default: execution.max_jobs_in_flight)");

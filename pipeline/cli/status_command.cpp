@@ -92,8 +92,10 @@ void print_stage_table(const CampaignState& state) {
 void print_scene_table(const CampaignState& state, const pipeline::Plan& plan) {
   ResultTable table;
   table.columns = {"scene"};
-  const auto& first = plan.scenes.front();
-  for (const auto& [path, value] : first.point) table.columns.push_back(path);
+  // Every scene sweeps the same paths, in recipe order.
+  if (!plan.scenes.empty()) {
+    for (const auto& [path, value] : plan.scenes.front().point) table.columns.push_back(path);
+  }
   table.columns.push_back("rep");
   std::vector<std::string> stage_names;
   for (const auto* stage : stages::default_registry().all()) {
@@ -200,8 +202,8 @@ int status(const StatusArguments& args) {
   const auto store_dir = locate_store(args.store, args.recipe, StoreNeed::Existing);
   const auto database = pipeline::open_results_for_reading(store_dir);
   const auto plan = pipeline::make_plan(recipe, stages::default_registry());
-  const CampaignState state =
-      pipeline::campaign_state(plan, stages::default_registry(), recipe.campaign, *database, store_dir);
+  const CampaignState state = pipeline::campaign_state(plan, stages::default_registry(),
+                                                       recipe.campaign, *database, store_dir);
 
   if (args.json) {
     print_json(recipe, state, plan);
@@ -234,7 +236,9 @@ void add_status_command(CLI::App& app, int& exit_code) {
                                    "one row per scene: its swept values and each stage's state");
   auto* failed = command->add_flag("--failed", args->failed,
                                    "each failed, invalid or skipped stage with its error and log");
-  command->add_flag("--json", args->json, "all of it as one JSON object")->excludes(scenes)->excludes(failed);
+  command->add_flag("--json", args->json, "all of it as one JSON object")
+      ->excludes(scenes)
+      ->excludes(failed);
   command->callback([args, &exit_code] {
     make_absolute(args->recipe);
     make_absolute(args->store);
