@@ -452,9 +452,9 @@ std::optional<std::string> ResultsDatabase::stored_key(std::int64_t scene_id,
   return query.column_text(0);
 }
 
-std::vector<std::string> ResultsDatabase::referenced_keys() {
+std::vector<std::string> referenced_keys(SqliteConnection& connection) {
   std::vector<std::string> keys;
-  auto query = connection_.prepare(
+  auto query = connection.prepare(
       "SELECT DISTINCT key FROM scene_stages");
   while (query.step()) keys.push_back(query.column_text(0));
   return keys;

@@ -40,6 +40,10 @@ const char* to_string(RunStatus status);
 // deleting it makes the next command rebuild it.
 std::string with_rebuild_hint(const std::filesystem::path& file, const std::string& message);
 
+// The keys referenced by any scene, active or not (ResultsDatabase::
+// referenced_keys), on any connection to the database, a read-only one too.
+std::vector<std::string> referenced_keys(SqliteConnection& connection);
+
 class ResultsDatabase {
  public:
   // The stages' declared tables (TableSpec) are created as needed: a stage
@@ -82,7 +86,7 @@ class ResultsDatabase {
   // Keys referenced by any scene, active or not: the scenes of an earlier
   // recipe under the campaign's name (`run --replace`, a sweep narrowed)
   // keep theirs until they are deleted.
-  std::vector<std::string> referenced_keys();
+  std::vector<std::string> referenced_keys() { return pipeline::referenced_keys(connection_); }
 
   SqliteConnection& connection() { return connection_; }
 

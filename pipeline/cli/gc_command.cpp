@@ -16,6 +16,7 @@
 #include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/cli/store_location.h"
+#include "pipeline/read_only_database.h"
 #include "pipeline/slurm/slurm_job_record.h"
 #include "pipeline/workspace.h"
 #include "store/file_lock.h"
@@ -38,9 +39,9 @@ struct Garbage {
 };
 
 // The stage that made each object, from the database's index of objects.
-std::map<std::string, std::string> stages_of_objects(pipeline::ResultsDatabase& database) {
+std::map<std::string, std::string> stages_of_objects(pipeline::SqliteConnection& database) {
   std::map<std::string, std::string> stages;
-  auto query = database.connection().prepare("SELECT key, stage FROM objects");
+  auto query = database.prepare("SELECT key, stage FROM objects");
   while (query.step()) stages[query.column_text(0)] = query.column_text(1);
   return stages;
 }
@@ -104,7 +105,18 @@ int collect_garbage(const GcArguments& given) {
     throw std::runtime_error("a campaign is running on this store (" + args.store +
                              "); nothing was removed, run gc when it has finished");
   }
-  auto workspace = pipeline::open_workspace(args.store);
+  // A dry run only looks: the database is opened read-only. A real gc
+  // opens it for writing (it forgets the objects it removes).
+  pipeline::Workspace workspace;
+  std::unique_ptr<pipeline::SqliteConnection> read_only;
+  if (args.dry_run) {
+    read_only = pipeline::open_results_for_reading(args.store);
+    workspace.store = std::make_unique<store::ContentStore>(args.store);
+  } else {
+    workspace = pipeline::open_workspace(args.store);
+  }
+  pipeline::SqliteConnection& database =
+      args.dry_run ? *read_only : workspace.database->connection();
   // What the manifests name counts too, and a manifest that cannot be read
   // stops gc: the database may lack campaigns (a rebuild leaves out a
   // damaged manifest), and what a damaged manifest references is unknown.
@@ -116,8 +128,8 @@ int collect_garbage(const GcArguments& given) {
                              "; nothing was removed (repair the manifest, or delete it to give "
                              "up that campaign's results)");
   }
-  for (const auto& key : workspace.database->referenced_keys()) referenced.insert(key);
-  const auto stages = stages_of_objects(*workspace.database);
+  for (const auto& key : pipeline::referenced_keys(database)) referenced.insert(key);
+  const auto stages = stages_of_objects(database);
   std::vector<Garbage> garbage;
   std::uintmax_t bytes = 0;
   for (const auto& key : workspace.store->list_objects()) {
@@ -156,7 +168,7 @@ int collect_garbage(const GcArguments& given) {
     store::FileLock lock = store::FileLock::try_acquire(workspace.store->lock_file(g.key));
     if (!lock.locked()) continue;
     workspace.store->remove_object(g.key);
-    auto forget = workspace.database->connection().prepare("DELETE FROM objects WHERE key = ?1");
+    auto forget = database.prepare("DELETE FROM objects WHERE key = ?1");
     forget.bind(1, g.key);
     forget.step();
     ++removed;
