@@ -23,7 +23,6 @@ const char* instance_state_name(InstanceState state) {
 namespace {
 
 struct Recorded {
-  std::int64_t scene_id = -1;
   std::string status;
   std::string error;
 };
@@ -46,12 +45,12 @@ CampaignState campaign_state(const Plan& plan, const stages::StageRegistry& regi
                              const fs::path& store_dir) {
   std::map<std::string, Recorded> by_key;
   auto runs = database.prepare(
-      "SELECT r.key, r.scene_id, r.status, COALESCE(r.error, '') FROM stage_runs r "
+      "SELECT r.key, r.status, COALESCE(r.error, '') FROM stage_runs r "
       "JOIN scenes s ON s.scene_id = r.scene_id JOIN campaigns c ON c.campaign_id = s.campaign_id "
       "WHERE c.name = ?1 ORDER BY r.scene_id");
   runs.bind(1, campaign);
   while (runs.step()) {
-    Recorded record{runs.column_int(1), runs.column_text(2), runs.column_text(3)};
+    Recorded record{runs.column_text(1), runs.column_text(2)};
     auto [it, inserted] = by_key.emplace(runs.column_text(0), record);
     if (!inserted && weight(record.status) > weight(it->second.status)) it->second = record;
   }
@@ -63,7 +62,6 @@ CampaignState campaign_state(const Plan& plan, const stages::StageRegistry& regi
     instance.key = node.key;
     const auto found = by_key.find(node.key);
     const std::string status = found == by_key.end() ? "" : found->second.status;
-    if (found != by_key.end()) instance.filed_under = found->second.scene_id;
     std::error_code ec;
     if (fs::exists(store::ContentStore::object_dir(store_dir, node.key), ec)) {
       instance.state = status == "done" ? InstanceState::Done : InstanceState::Cached;
@@ -72,6 +70,8 @@ CampaignState campaign_state(const Plan& plan, const stages::StageRegistry& regi
                        : status == "invalid" ? InstanceState::Invalid
                                              : InstanceState::Skipped;
       instance.error = found->second.error;
+      // The worker writes its log in the staging folder, which a failed
+      // attempt leaves in place (gc discards it once no campaign needs the key).
       const fs::path log = store_dir / "staging" / node.key / "worker.log";
       if (fs::is_regular_file(log, ec)) instance.log = log;
     }

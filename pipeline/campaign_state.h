@@ -33,7 +33,6 @@ struct InstanceStatus {
   InstanceState state = InstanceState::Pending;
   std::string error;             // the stored error of a failed, invalid or skipped attempt
   std::filesystem::path log;     // its worker log, if the staging folder still has one
-  std::int64_t filed_under = -1; // the scene id its record is filed under, -1 if none
 };
 
 struct SceneStatus {
