@@ -52,14 +52,12 @@ inline std::filesystem::path write_recipe(const TempDir& dir, const std::string&
   return file;
 }
 
-// The binary as a user runs it; PPIPE_STORE from the test's own
-// environment is removed, so the store is found by the rule (docs/cli.md,
-// "Finding the store") from the arguments alone. `setup` sets the folder,
-// stdin and environment.
-inline ProcessResult ppipe(const std::vector<std::string>& args, ProcessSetup setup = {}) {
+// The binary as a user runs it (without the test's own PPIPE_STORE, see
+// start_process); `setup` sets its folder, stdin and environment.
+inline ProcessResult ppipe(const std::vector<std::string>& args,
+                           const ProcessSetup& setup = {}) {
   std::vector<std::string> argv = {kPpipe};
   argv.insert(argv.end(), args.begin(), args.end());
-  setup.unset.push_back("PPIPE_STORE");
   return run_process(argv, setup);
 }
 

@@ -39,8 +39,17 @@ pid_t start_process(const std::vector<std::string>& argv, const std::filesystem:
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_file.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  // The test's own PPIPE_STORE would choose the store of every ppipe the
+  // tests start (docs/cli.md, "Finding the store"); a test that wants one
+  // sets it through ProcessSetup::set.
+  std::vector<char*> environment;
+  for (char** variable = environ; *variable; ++variable) {
+    if (std::string(*variable).rfind("PPIPE_STORE=", 0) != 0) environment.push_back(*variable);
+  }
+  environment.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, copy[0].c_str(), &actions, nullptr, args.data(), environ);
+  const int rc =
+      posix_spawn(&pid, copy[0].c_str(), &actions, nullptr, args.data(), environment.data());
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot start " + copy[0]);
   return pid;

@@ -31,7 +31,9 @@ struct ProcessSetup {
 ProcessResult run_process(const std::vector<std::string>& argv, const ProcessSetup& setup);
 
 // Starts argv with stdout/stderr to the given files (stdin from
-// `stdin_file`); returns the pid.
+// `stdin_file`); returns the pid. The child gets this process's
+// environment without PPIPE_STORE, so a ppipe finds its store from its
+// arguments alone unless the test sets one (ProcessSetup::set).
 pid_t start_process(const std::vector<std::string>& argv, const std::filesystem::path& out_file,
                     const std::filesystem::path& err_file,
                     const std::filesystem::path& stdin_file = "/dev/null");
