@@ -34,6 +34,8 @@ add_library(ppipe_pipeline STATIC
   status_printer.cpp
   orchestrator.cpp
   workspace.cpp
+  read_only_database.cpp
+  campaign_state.cpp
   run_log.cpp
   dry_run.cpp
 )
