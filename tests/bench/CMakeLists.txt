@@ -25,3 +25,8 @@ target_compile_definitions(adhesion_bench PRIVATE PPIPE_BINARY="$<TARGET_FILE:pp
 # (docs/packing-models.md, "Bins of the sample").
 add_executable(lmpm_binning_bench lmpm_binning_bench.cpp)
 target_link_libraries(lmpm_binning_bench PRIVATE ppipe_pipeline ppipe_stages)
+
+# tools/bench/stress/run.sh: classifies every run of the numerical stress
+# suite and checks the invariants of the finished ones (docs/stability.md).
+add_executable(stress_check stress_check.cpp)
+target_link_libraries(stress_check PRIVATE ppipe_pipeline)
