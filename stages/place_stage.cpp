@@ -51,7 +51,10 @@ StageResult PlaceStage::run(const StageContext& context) const {
       context.report_progress(fmt::format("placed {}/{}", n, state.size()));
     });
   } catch (const physics::PlacementError& e) {
-    throw StageFailure(e.what());
+    // phi0 too high for the sample, or its largest particle wider than the
+    // box: no placement exists to find (the parameters were checked when
+    // the recipe was read), so the run is physically invalid, not a crash.
+    throw StageFailure(e.what(), true);
   }
 
   state.positions = placed.positions;
