@@ -316,8 +316,12 @@ class SceneChecker {
         return fmt::format("6: {} reports {} contacts, the recount finds {}", stage,
                            contacts ? *contacts : NAN, r.total);
       }
+      // An overlap is a difference of nearly equal lengths: positions of
+      // magnitude L carry round-off of about 1e-16 L into it whatever its
+      // size, so a tiny overlap is compared with an absolute margin too.
       const auto overlap = result(stage, "max_relative_overlap");
-      if (!overlap || !same_ratio(*overlap, r.max_relative_overlap, 1e-9)) {
+      if (!overlap || !(std::abs(*overlap - r.max_relative_overlap) <=
+                        1e-9 * r.max_relative_overlap + 1e-12)) {
         return fmt::format("6: {} reports max_relative_overlap {}, the recount {}", stage,
                            overlap ? *overlap : NAN, r.max_relative_overlap);
       }
@@ -435,15 +439,15 @@ std::string measured(SqliteConnection& db, std::int64_t scene_id) {
     while (q.step()) v[q.column_text(0)] = q.column_double(1);
     auto cpu = db.prepare("SELECT cpu_seconds FROM stage_runs WHERE scene_id = ? AND stage = ?");
     cpu.bind(1, scene_id).bind(2, std::string(stage));
-    const bool ran = cpu.step();
-    if (v.empty() && !ran) continue;
+    const bool has_cpu = cpu.step() && !std::holds_alternative<std::nullptr_t>(cpu.column(0));
+    if (v.empty() && !has_cpu) continue;
     if (!out.empty()) out += "; ";
     out += stage[0];
     if (!v.empty()) {
       out += fmt::format(" phi {:.4f} Z {:.2f} steps {:.0f} overlap {:.2e}", v["phi"], v["Z"],
                          v["steps"], v["max_relative_overlap"]);
     }
-    if (ran && std::holds_alternative<double>(cpu.column(0))) {
+    if (has_cpu) {
       out += fmt::format(" cpu {:.0f} s", cpu.column_double(0));
     }
   }
