@@ -577,6 +577,7 @@ int main(int argc, char** argv) {
     for (const auto& [klass, count] : per_class) md << fmt::format("{}: {}  \n", klass, count);
     md << fmt::format("largest tilt over its edge of a final cell: {:.3f} (scene {})\n",
                       checker.largest_tilt, checker.largest_tilt_scene);
+    md.close();
     std::cout << std::ifstream(argv[3]).rdbuf();
     return per_class.count("defect") ? 1 : 0;
   } catch (const std::exception& e) {
