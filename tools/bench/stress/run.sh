@@ -13,9 +13,10 @@
 # its limit continues from its checkpoints next time).
 #
 # Usage: tools/bench/stress/run.sh [--quick] [WORK_DIR]
-#   --quick   N = 300, fewer points per axis, the random recipes (aim: under
-#             40 minutes on one core)
-#   (default) the full matrix, N = 2000, every point
+#   --quick   N = 300, fewer points per axis, the random recipes (measured:
+#             23 CPU minutes, 42 minutes of wall time on a loaded 2-core machine)
+#   (default) the full matrix, N = 2000, every point, the same random recipes
+#             (their sample and place results are shared with --quick)
 #   WORK_DIR  default /var/tmp/ppipe-stress (its store/ is shared by both modes)
 # Environment:
 #   PPIPE_BIN_DIR  folder holding ppipe and ppipe-lammps (default build/).
