@@ -468,7 +468,8 @@ Row classify_scene(const Case& c, std::int64_t scene_id, const std::string& labe
   for (const auto& s : stages) {
     if (s.status == "invalid" && !invalid) invalid = &s;
     if (s.status == "failed" && !failed) failed = &s;
-    if ((s.status == "pending" || s.status == "interrupted") && !unfinished) unfinished = &s;
+    // The stage the limit stopped, rather than one still waiting for it.
+    if (s.status == "interrupted" || (s.status == "pending" && !unfinished)) unfinished = &s;
   }
   if (failed) {
     row.klass = "defect";
