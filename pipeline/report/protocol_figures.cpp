@@ -66,7 +66,8 @@ Figure scene_figure(const Table& protocols, const std::string& scene, const Quan
     if (cli::value_text(row[static_cast<std::size_t>(column_index(protocols, "scene"))]) != scene) {
       continue;
     }
-    const double cpu = cell(protocols, row, "compress_cpu_s") + cell(protocols, row, "adhere_cpu_s");
+    const double cpu =
+        cell(protocols, row, "compress_cpu_s") + cell(protocols, row, "adhere_cpu_s");
     const double e = cell(protocols, row, q.column + "_error");
     const double low = cell(protocols, row, q.column + "_low");
     const double high = cell(protocols, row, q.column + "_high");
@@ -187,7 +188,9 @@ std::vector<Figure> protocol_figures(const Table& protocols, const std::string& 
   };
   std::vector<Figure> figures;
   for (const auto& scene : scenes) {
-    for (const auto& q : quantities) figures.push_back(scene_figure(protocols, scene, q, source_name));
+    for (const auto& q : quantities) {
+      figures.push_back(scene_figure(protocols, scene, q, source_name));
+    }
   }
   return figures;
 }

@@ -47,7 +47,8 @@ std::optional<std::vector<AtomPair>> gather_adhesive_memory(void* handle) {
   int ranks = 1;
   MPI_Comm_size(lmp->world, &ranks);
   const int my_count = static_cast<int>(mine.size());
-  std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
+  const auto rank_count = static_cast<std::size_t>(ranks);
+  std::vector<int> counts(rank_count), offsets(rank_count);
   MPI_Allgather(&my_count, 1, MPI_INT, counts.data(), 1, MPI_INT, lmp->world);
   int total = 0;
   for (int r = 0; r < ranks; ++r) {

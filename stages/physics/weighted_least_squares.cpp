@@ -13,9 +13,13 @@ LeastSquaresFit weighted_least_squares(const std::vector<std::vector<double>>& c
                                        const std::vector<double>& weights) {
   const std::size_t n = y.size();
   const std::size_t p = columns.size();
-  if (weights.size() != n) throw std::invalid_argument("least squares: weights and values differ in number");
+  if (weights.size() != n) {
+    throw std::invalid_argument("least squares: weights and values differ in number");
+  }
   for (const auto& column : columns) {
-    if (column.size() != n) throw std::invalid_argument("least squares: a column of another length");
+    if (column.size() != n) {
+      throw std::invalid_argument("least squares: a column of another length");
+    }
   }
   if (p == 0 || n < p) throw std::invalid_argument("least squares: fewer points than coefficients");
   // Rows scaled by sqrt(w): minimising |W^1/2 (y - X beta)|^2 is then an

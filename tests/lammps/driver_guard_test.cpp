@@ -191,7 +191,8 @@ TEST(DriverGuard, ResumedRunKeepsTheStartVolumeAsItsGrowthBaseline) {
   ASSERT_EQ(checkpoint->step, 40000);
   const auto& h = checkpoint->state.rows.back().box_h;
   const double checkpoint_volume = h[0] * h[4] * h[8];
-  ASSERT_LT(checkpoint_volume, 0.9 * start_volume) << "the cell did not shrink before the checkpoint";
+  ASSERT_LT(checkpoint_volume, 0.9 * start_volume)
+      << "the cell did not shrink before the checkpoint";
 
   DriverControl resumed = first;
   resumed.max_steps = 600000;

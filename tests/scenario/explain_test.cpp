@@ -29,13 +29,14 @@ TEST(Explain, SummaryFirstThenOnlyWhatWillRun) {
 
 TEST(Explain, ShowsTheStoredErrorOfTheLastFailedAttempt) {
   TempDir dir;
-  const auto recipe = write_recipe(dir, small_recipe(1, 100, "0.6"));  // place fails
+  // phi0 = 0.6 is too high for the sample: place is physically invalid.
+  const auto recipe = write_recipe(dir, small_recipe(1, 100, "0.6"));
   ASSERT_EQ(ppipe({"run", recipe.string(), "-k"}).exit_code, 1);
   const auto explained = ppipe({"explain", recipe.string(), "--scene", "1"});
   ASSERT_EQ(explained.exit_code, 0) << explained.err;
   EXPECT_NE(explained.out.find("1 to run: 1 failed before; 1 cached\n"
-                               "place scene 1: will run: the last attempt failed\n"
-                               "    stored error: could not place particle"),
+                               "place scene 1: will run: the last attempt was physically invalid\n"
+                               "    stored error: physically invalid: could not place particle"),
             std::string::npos) << explained.out;
 }
 

@@ -48,10 +48,12 @@ TEST(Status, HeaderCountsInstancesAndTheRowsAddUpToIt) {
 
 TEST(Status, ScenesFailedAndJsonOfAFailedCampaign) {
   TempDir dir;
-  const auto recipe = write_recipe(dir, small_recipe(1, 100, "0.6"));  // place fails
+  // phi0 = 0.6 is too high for the sample: place is physically invalid.
+  const auto recipe = write_recipe(dir, small_recipe(1, 100, "0.6"));
   ASSERT_EQ(ppipe({"run", recipe.string(), "-k"}).exit_code, 1);
-  // Again: the failed places are attempted again and counted once, as
-  // failed; cached is the two samples the store holds.
+  // Again: the invalid places are attempted again and counted once, as
+  // failed (run's summary counts invalid results as failed); cached is
+  // the two samples the store holds.
   const auto again = ppipe({"run", recipe.string(), "-k"});
   EXPECT_NE(again.out.find("ppipe: 0 ran, 2 cached, 2 failed (4 stages, "), std::string::npos)
       << again.out;
@@ -60,13 +62,13 @@ TEST(Status, ScenesFailedAndJsonOfAFailedCampaign) {
   EXPECT_EQ(scenes.exit_code, 1);
   EXPECT_NE(scenes.out.find("scene  components.small.mean_um  rep  sample  place\n"),
             std::string::npos) << scenes.out;
-  EXPECT_NE(scenes.out.find("    1                         4    1  done    failed\n"),
+  EXPECT_NE(scenes.out.find("    1                         4    1  done    invalid\n"),
             std::string::npos) << scenes.out;
 
   const auto failed = ppipe({"status", recipe.string(), "--failed"});
   EXPECT_EQ(failed.exit_code, 1);
-  EXPECT_NE(failed.out.find("place scene 1 (small.mean_um=4.0, rep 1): failed: could not place "
-                            "particle"),
+  EXPECT_NE(failed.out.find("place scene 1 (small.mean_um=4.0, rep 1): invalid: "
+                            "physically invalid: could not place particle"),
             std::string::npos) << failed.out;
   const auto log_at = failed.out.find("    log: ");
   ASSERT_NE(log_at, std::string::npos) << failed.out;
@@ -78,17 +80,17 @@ TEST(Status, ScenesFailedAndJsonOfAFailedCampaign) {
   const auto parsed = nlohmann::json::parse(json.out);
   EXPECT_EQ(parsed["stage_instances"], 4);
   EXPECT_EQ(parsed["counts"]["done"], 2);
-  EXPECT_EQ(parsed["counts"]["failed"], 2);
+  EXPECT_EQ(parsed["counts"]["invalid"], 2);
   int sum = 0;
   for (const auto& [state, n] : parsed["counts"].items()) sum += n.get<int>();
   EXPECT_EQ(sum, 4);
   ASSERT_EQ(parsed["scene_states"].size(), 2u);
   EXPECT_EQ(parsed["scene_states"][0]["scene_id"], 1);
   EXPECT_EQ(parsed["scene_states"][0]["point"]["components.small.mean_um"], 4.0);
-  EXPECT_EQ(parsed["scene_states"][0]["stages"]["place"], "failed");
+  EXPECT_EQ(parsed["scene_states"][0]["stages"]["place"], "invalid");
   ASSERT_EQ(parsed["failures"].size(), 2u);
   EXPECT_EQ(parsed["failures"][0]["stage"], "place");
-  EXPECT_EQ(parsed["failures"][0]["status"], "failed");
+  EXPECT_EQ(parsed["failures"][0]["status"], "invalid");
   EXPECT_NE(parsed["failures"][0]["error"].get<std::string>().find("could not place"),
             std::string::npos);
   EXPECT_TRUE(parsed["failures"][0]["log"].is_string());
