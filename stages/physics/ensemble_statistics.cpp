@@ -6,6 +6,7 @@
 #include <string>
 
 #include "stages/physics/distribution_quantiles.h"
+#include "stages/physics/sampling_statistics.h"
 
 namespace ppipe::physics {
 namespace {
@@ -28,21 +29,18 @@ SampleStatistics sample_statistics(const std::vector<double>& values) {
   stats.count = values.size();
   stats.min = values.front();
   stats.max = values.front();
-  double sum = 0.0;
   for (double v : values) {
     if (!std::isfinite(v)) throw std::invalid_argument("sample statistics of a non-finite value");
-    sum += v;
     stats.min = std::min(stats.min, v);
     stats.max = std::max(stats.max, v);
   }
   const double n = static_cast<double>(values.size());
-  stats.mean = sum / n;
+  // The project's one mean and standard deviation (sampling_statistics.h).
+  stats.mean = sample_mean(values);
   // Equal values have no spread; sum / n need not reproduce them exactly,
   // and the sum of squares would then be rounding (~1e-15), not 0.
   if (values.size() > 1 && stats.min != stats.max) {
-    double squares = 0.0;
-    for (double v : values) squares += (v - stats.mean) * (v - stats.mean);
-    stats.standard_deviation = std::sqrt(squares / (n - 1.0));
+    stats.standard_deviation = sample_standard_deviation(values);
   }
   stats.standard_error = stats.standard_deviation / std::sqrt(n);
   return stats;
