@@ -125,7 +125,13 @@ Figure scene_figure(const Table& protocols, const std::string& scene, const Quan
       "  DATA every ::0::{4} using {1}:{2} with lines ls {6} title 'Pareto front', \\\n"
       "  DATA using {1}:(column('thesis') > 0 ? {2} : NaN) with points pt 6 ps 3 lw 2 "
       "lc rgb '#D55E00' title 'thesis protocol', \\\n"
-      "  DATA using {1}:(column('on_front') > 0 || column('thesis') > 0 ? {2} : NaN):"
+      // The front's names alternately above and below their points, which
+      // often sit close together.
+      "  DATA every 2::0::{4} using {1}:{2}:(stringcolumn('variant')) with labels left "
+      "offset 0.7,0.7 font ',9' notitle, \\\n"
+      "  DATA every 2::1::{4} using {1}:{2}:(stringcolumn('variant')) with labels left "
+      "offset 0.7,-0.9 font ',9' notitle, \\\n"
+      "  DATA using {1}:(column('thesis') > 0 && column('on_front') == 0 ? {2} : NaN):"
       "(stringcolumn('variant')) with labels left offset 0.7,0.7 font ',9' notitle\n",
       gp_string("|error in " + q.axis + "| against the converged reference"), col("cpu_seconds"),
       col("abs_error"), col("half_width"), on_front - 1, kStyleSimulation, kStyleMarker);
