@@ -4,6 +4,7 @@
 #include <map>
 #include <tuple>
 
+#include "stages/confidence_param.h"
 #include "stages/group_inputs.h"
 #include "stages/physics/ensemble_statistics.h"
 
@@ -71,14 +72,7 @@ EnsembleStage::EnsembleStage() {
   spec_.group.enabled = true;
   spec_.group.across = {};
   spec_.params = {
-      {.name = "confidence",
-       .type = ParamType::Float,
-       .default_value = 0.95,
-       .min = 0.0,
-       .min_inclusive = false,
-       .max = 1.0,
-       .max_inclusive = false,
-       .doc = "confidence level of the intervals of the mean and the standard deviation"},
+      confidence_param("confidence level of the intervals of the mean and the standard deviation"),
   };
   spec_.tables = {
       {"ensemble_stats",

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "stages/confidence_param.h"
 #include "stages/group_inputs.h"
 #include "stages/lmpm_stage.h"
 #include "stages/physics/lmpm_fit.h"
@@ -56,14 +57,7 @@ LmpmFitStage::LmpmFitStage() {
        .unit = "points",
        .doc = "porosities of the error curve (table lmpm_fit_curve); the search starts at the "
               "best"},
-      {.name = "confidence",
-       .type = ParamType::Float,
-       .default_value = 0.95,
-       .min = 0.0,
-       .min_inclusive = false,
-       .max = 1.0,
-       .max_inclusive = false,
-       .doc = "confidence level of the interval of n0"},
+      confidence_param("confidence level of the interval of n0"),
   };
   spec_.tables = {
       {"lmpm_fit_residuals",

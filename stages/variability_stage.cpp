@@ -7,6 +7,7 @@
 #include <map>
 
 #include "stages/blend_sampling.h"
+#include "stages/confidence_param.h"
 #include "stages/group_inputs.h"
 #include "stages/lmpm_stage.h"
 #include "stages/physics/ensemble_statistics.h"
@@ -143,14 +144,7 @@ VariabilityStage::VariabilityStage() {
        .default_value = 1000,
        .min = 2.0,
        .doc = "realisations of sigma_lmpm for the distribution of d* (Fig. 4.14: 1000)"},
-      {.name = "confidence",
-       .type = ParamType::Float,
-       .default_value = 0.95,
-       .min = 0.0,
-       .min_inclusive = false,
-       .max = 1.0,
-       .max_inclusive = false,
-       .doc = "confidence level of every interval"},
+      confidence_param("confidence level of every interval"),
       {.name = "fit_weighting",
        .type = ParamType::String,
        .default_value = "relative",
