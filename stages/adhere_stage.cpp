@@ -45,6 +45,9 @@ lammps::DriverControl adhesion_control(const json& section, const ParticleState&
   c.timestep.initial_max_speed = 0.0;
   c.timestep.initial_fraction = c.timestep.fraction;
   c.timestep.update_interval = 0;
+  c.timestep.min_resolved_relative_overlap =
+      adhesion_equilibrium_relative_overlap(surface_energy, c.contact.youngs_modulus,
+                                            c.contact.poisson_ratio, c.timestep.smallest_diameter);
   c.exit.combine = section.at("exit_when").get<std::string>() == "any" ? lammps::Combination::Any
                                                                        : lammps::Combination::All;
   c.exit.criteria = {
@@ -70,6 +73,18 @@ double adhesion_surface_energy(const json& section) {
       modulus, section.at("equilibrium_relative_overlap").get<double>());
 }
 
+double adhesion_equilibrium_relative_overlap(double surface_energy, double youngs_modulus,
+                                             double poisson_ratio, double smallest_diameter) {
+  const double radius = 0.5 * smallest_diameter;
+  // R* -> r: a smallest sphere on a much larger one, the worst case of
+  // Eq. A.1's bound (two smallest spheres, R* = r/2, reach 2^(-1/3) of it).
+  const physics::JkrContact pair{
+      .surface_energy = surface_energy,
+      .effective_radius = radius,
+      .effective_modulus = physics::effective_modulus_of_like_pair(youngs_modulus, poisson_ratio)};
+  return physics::jkr_equilibrium_overlap(pair) / radius;
+}
+
 AdhereStage::AdhereStage() {
   spec_.name = "adhere";
   // 2: every run passes through its own checkpoints (bit-identical resume);
@@ -82,7 +97,11 @@ AdhereStage::AdhereStage() {
   // virial pressure, though the style applies no force to it); the
   // trajectory and the exit decisions are unchanged, the time series is not;
   // the time series records the pruned network's isostatic excess too.
-  spec_.version = 4;
+  // 5: the timestep resolves at least the JKR equilibrium overlap of the
+  // smallest pair; a packing with nothing to release took its dt from
+  // compress's far smaller overlaps and lost atoms (docs/stability.md). Runs
+  // whose release speed already bound the dt are unchanged.
+  spec_.version = 5;
   spec_.section = kSection;
   spec_.summary = "JKR adhesion (NVE, fixed cell) until the zero-contact particles have settled";
   spec_.inputs = {"compress"};

@@ -30,6 +30,15 @@ namespace ppipe::stages {
 // same rule to find the pairs ppipe/jkr holds together beyond contact.
 double adhesion_surface_energy(const nlohmann::json& adhesion_section);
 
+// The relative overlap delta_e / r at which a JKR contact of one of the
+// sample's smallest spheres (radius r) with a much larger sphere is at rest
+// (thesis Appendix A.1: delta_e = A (gamma/E*)^(2/3) R*^(1/3), R* -> r): the
+// `equilibrium_relative_overlap` eps itself when gamma is Eq. A.1's with E*,
+// 2^(2/3) eps with the scripts' E. The stage's one timestep resolves at
+// least this overlap (TimestepSchedule::min_resolved_relative_overlap).
+double adhesion_equilibrium_relative_overlap(double surface_energy, double youngs_modulus,
+                                             double poisson_ratio, double smallest_diameter);
+
 class AdhereStage final : public Stage {
  public:
   AdhereStage();

@@ -12,11 +12,16 @@ std::vector<ParamPreset> compression_protocols() {
       {"fast",
        "a staged compression, first at 10 P (precompression_pressure_factor), then at P; "
        "checks and timestep updates every 5000 steps (a run can end only at a check), 5000 "
-       "initial steps, T = 5 (tools/bench/protocol_bench.sh measures it against a converged "
-       "reference)",
+       "initial steps, T = 5, dt grown at most 2^(1/5) per update, so at most twofold per "
+       "25 000 steps as in the thesis protocol (tools/bench/protocol_bench.sh measures it "
+       "against a converged reference)",
        {{"check_interval", 5000},
         {"initial_steps", 5000},
         {"timestep_update_interval", 5000},
+        // 2^(5000/25000): five times the updates at the thesis's growth per
+        // update let dt grow 32-fold over 25 000 steps while the cell still
+        // oscillated, and atoms were lost (docs/stability.md).
+        {"timestep_growth_limit", 1.1487},
         {"checkpoint_interval", 50000},
         {"precompression_pressure_factor", 10.0},
         {"timestep_fraction", 5.0}}},
@@ -26,8 +31,14 @@ std::vector<ParamPreset> compression_protocols() {
 std::vector<ParamPreset> adhesion_protocols() {
   return {
       {"thesis", "the thesis authors' scripts: every parameter at its default", json::object()},
-      {"fast", "checks every 5000 steps (the thesis's 25 000 let a settled packing run on)",
-       {{"check_interval", 5000}, {"checkpoint_interval", 50000}}},
+      {"fast",
+       "checks every 5000 steps (the thesis's 25 000 let a settled packing run on), the change "
+       "criteria over 10 000 steps, T = 5 (docs/performance.md: the same results as the thesis "
+       "protocol's, within what the seeds resolve, on the bimodal scenes)",
+       {{"check_interval", 5000},
+        {"checkpoint_interval", 50000},
+        {"change_window", 10000},
+        {"timestep_fraction", 5.0}}},
   };
 }
 

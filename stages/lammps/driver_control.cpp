@@ -140,6 +140,8 @@ DriverControl driver_control_from_json(const json& j) {
             "timestep fractions must be > 0");
     require(c.timestep.max_growth_per_update >= 1.0,
             "timestep.max_growth_per_update must be >= 1");
+    require(c.timestep.min_resolved_relative_overlap >= 0.0,
+            "timestep.min_resolved_relative_overlap must be >= 0");
     return c;
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("control file: ") + e.what());

@@ -16,6 +16,7 @@ json to_json(const TimestepSchedule& s) {
           {"fraction", s.fraction},
           {"update_interval", s.update_interval},
           {"resolve_contact_stiffness", s.resolve_contact_stiffness},
+          {"min_resolved_relative_overlap", s.min_resolved_relative_overlap},
           {"smallest_diameter", s.smallest_diameter},
           {"max_growth_per_update", s.max_growth_per_update}};
 }
@@ -28,6 +29,7 @@ TimestepSchedule timestep_schedule_from_json(const json& j) {
   s.fraction = j.at("fraction").get<double>();
   s.update_interval = j.at("update_interval").get<std::int64_t>();
   s.resolve_contact_stiffness = j.at("resolve_contact_stiffness").get<bool>();
+  s.min_resolved_relative_overlap = j.at("min_resolved_relative_overlap").get<double>();
   s.smallest_diameter = j.at("smallest_diameter").get<double>();
   s.max_growth_per_update = j.at("max_growth_per_update").get<double>();
   return s;
@@ -43,13 +45,14 @@ bool timestep_update_due(const TimestepSchedule& s, std::int64_t step) {
 double timestep_reference_speed(const TimestepSchedule& s, double effective_modulus,
                                 double max_speed, double max_relative_overlap) {
   double speed = max_speed;
-  if (s.resolve_contact_stiffness && max_relative_overlap > 0.0) {
+  const double resolved_overlap = std::max(max_relative_overlap, s.min_resolved_relative_overlap);
+  if (s.resolve_contact_stiffness && resolved_overlap > 0.0) {
     // Two of the smallest spheres (unit density, the thesis authors' scripts) with the
     // largest relative overlap of the packing: the stiffest contact per
     // unit mass there can be (stiffness over mass falls with size).
     const double d = s.smallest_diameter;
     const double m = physics::sphere_mass(d, 1.0);
-    const double overlap = max_relative_overlap * 0.5 * d;
+    const double overlap = resolved_overlap * 0.5 * d;
     speed = std::max(
         speed, physics::hertz_impact_speed_for_overlap(physics::effective_mass(m, m),
                                                        physics::effective_radius(0.5 * d, 0.5 * d),

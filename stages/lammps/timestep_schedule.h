@@ -21,6 +21,13 @@ struct TimestepSchedule {
   // largest relative overlap (for the two smallest spheres). Without it a
   // packing at rest (v_max -> 0) would get an ever longer timestep.
   bool resolve_contact_stiffness = true;
+  // With resolve_contact_stiffness, the relative overlap resolved is at
+  // least this (0: only the packing's own). Adhesion sets the JKR
+  // equilibrium overlap of the two smallest spheres (thesis Appendix A.1):
+  // its contacts are pulled towards that overlap from the first step, even
+  // when the compressed packing's overlaps are far smaller and nothing was
+  // released (docs/stability.md, "What the stress suite found").
+  double min_resolved_relative_overlap = 0.0;
   double smallest_diameter = 1.0;  // of the sample (1 after normalisation)
   // An update may raise dt by at most this factor (it may lower it by any).
   // Eq. 3.1 sees the particles' own speeds, not the cell's: when the
@@ -40,7 +47,8 @@ TimestepSchedule timestep_schedule_from_json(const nlohmann::json& json);
 bool timestep_update_due(const TimestepSchedule& schedule, std::int64_t step);
 
 // The speed that enters Eq. 3.1: the largest particle speed, raised to the
-// overlap-equivalent impact speed when resolve_contact_stiffness is set.
+// overlap-equivalent impact speed when resolve_contact_stiffness is set (of
+// the larger of max_relative_overlap and min_resolved_relative_overlap).
 // When both are zero (nothing moves, nothing touches) the assumed initial
 // speed is used, or 1 if there is none.
 double timestep_reference_speed(const TimestepSchedule& schedule, double effective_modulus,

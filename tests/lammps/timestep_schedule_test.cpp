@@ -63,6 +63,37 @@ TEST(TimestepSchedule, ReferenceSpeedResolvesTheStiffestContact) {
   EXPECT_EQ(timestep_reference_speed(s, kEStar, 0.0, 0.0), 1.0);
 }
 
+TEST(TimestepSchedule, ReferenceSpeedResolvesAtLeastTheGivenOverlap) {
+  // Adhesion's floor: a packing whose own largest overlap is compress's
+  // 8.2e-5 (the stress suite's random recipe 22) must still resolve the
+  // JKR equilibrium overlap 1e-2 its contacts are pulled towards.
+  TimestepSchedule s;
+  s.min_resolved_relative_overlap = 1e-2;
+  // The hand value of ReferenceSpeedResolvesTheStiffestContact: overlap 1e-2.
+  EXPECT_NEAR(timestep_reference_speed(s, kEStar, 1e-6, 8.2e-5), 3.0005271472811e-3, 1e-15);
+  // A larger overlap of the packing's own still wins.
+  EXPECT_NEAR(timestep_reference_speed(s, kEStar, 1e-6, 4e-2),
+              physics::hertz_impact_speed_for_overlap(kPi / 12.0, 0.25, kEStar, 2e-2), 1e-15);
+  // Faster motion (a release) still wins.
+  EXPECT_EQ(timestep_reference_speed(s, kEStar, 0.3, 8.2e-5), 0.3);
+  // The floor belongs to the stiffness rule: without it, only the speed.
+  s.resolve_contact_stiffness = false;
+  EXPECT_EQ(timestep_reference_speed(s, kEStar, 1e-6, 8.2e-5), 1e-6);
+  // Overlap 1e-2 instead of 8.2e-5: Eq. 3.1's dt scales as v^(-1/5) and the
+  // Hertz impact speed as overlap^(5/4), so dt falls by (1e-2/8.2e-5)^(-1/4)
+  // = 0.3010 (the probe's dt 0.72 would have been about 0.22).
+  s.resolve_contact_stiffness = true;
+  s.initial_steps = 0;
+  s.initial_max_speed = 0.0;
+  TimestepSchedule unfloored = s;
+  unfloored.min_resolved_relative_overlap = 0.0;
+  const double with_floor =
+      scheduled_timestep(s, kEStar, 0, timestep_reference_speed(s, kEStar, 1e-9, 8.2e-5));
+  const double without = scheduled_timestep(
+      unfloored, kEStar, 0, timestep_reference_speed(unfloored, kEStar, 1e-9, 8.2e-5));
+  EXPECT_NEAR(with_floor / without, std::pow(1e-2 / 8.2e-5, -0.25), 1e-12);
+}
+
 TEST(TimestepSchedule, AnUpdateAtMostDoublesTheTimestep) {
   TimestepSchedule s;  // max_growth_per_update = 2
   EXPECT_EQ(limited_timestep(s, 0.044, 1.19), 0.088);  // the T0 -> T switch, ramped

@@ -5,6 +5,8 @@
 #include "stages/compress_stage.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <sys/stat.h>
 
 #include <fstream>
@@ -104,6 +106,31 @@ TEST(AdhereStage, SurfaceEnergyFromEquationA1) {
   json given = defaults;
   given["surface_energy"] = 1e-3;
   EXPECT_EQ(adhesion_surface_energy(given), 1e-3);
+}
+
+// The overlap adhesion's timestep resolves: Appendix A.1's delta_e =
+// A (gamma/E*)^(2/3) R*^(1/3) for a smallest sphere (r = 1/2) on a much
+// larger one (R* = r). With Eq. A.1's gamma = E*/2 (eps/A)^(3/2), by hand,
+// delta_e / r = A (eps/A) 2^(-2/3) (1/2)^(1/3) / (1/2) = eps: the design
+// overlap itself; the scripts' gamma, twice that, gives 2^(2/3) eps
+// (0.0159, the largest overlap Fig. A.4's runs reached: docs/contact-models.md).
+TEST(AdhereStage, TimestepResolvesTheEquilibriumOverlapOfEquationA1) {
+  json section = {{"surface_energy", nullptr},
+                  {"youngs_modulus", 5.0},
+                  {"poisson_ratio", 0.0},
+                  {"equilibrium_relative_overlap", 1e-2},
+                  {"surface_energy_modulus", "effective"}};
+  EXPECT_NEAR(adhesion_equilibrium_relative_overlap(adhesion_surface_energy(section), 5.0, 0.0, 1.0),
+              1e-2, 1e-12);
+  section["surface_energy_modulus"] = "youngs";
+  EXPECT_NEAR(adhesion_equilibrium_relative_overlap(adhesion_surface_energy(section), 5.0, 0.0, 1.0),
+              1e-2 * std::pow(2.0, 2.0 / 3.0), 1e-12);
+  // A relative overlap: the same for any smallest diameter at the same
+  // gamma / (E* d), here gamma and d both doubled.
+  section["surface_energy_modulus"] = "effective";
+  EXPECT_NEAR(adhesion_equilibrium_relative_overlap(2.0 * adhesion_surface_energy(section), 5.0,
+                                                    0.0, 2.0),
+              1e-2, 1e-12);
 }
 
 TEST(PackingSource, AnalysisReadsAdhereUnlessAdhesionIsOff) {
