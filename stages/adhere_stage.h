@@ -5,7 +5,8 @@
 // the release speed (10 v_s / sqrt(3), v_s the sticking-velocity bound of
 // Appendix A.1), so that the fines suspended in the pores find a neighbour
 // and stick. The timestep is Eq. 3.1 at the largest speed after the release
-// and stays fixed (Sec. 3.1: updating it made the runs unstable). The run
+// (or the impact speed of the JKR equilibrium overlap, if larger) and stays
+// fixed (Sec. 3.1: updating it made the runs unstable). The run
 // ends by the exit rule of the thesis authors' published scripts (zero-contact fraction, and
 // the relative changes of the rattler fraction and of Z between checks);
 // which criterion ended it is recorded.
