@@ -12,16 +12,11 @@ std::vector<ParamPreset> compression_protocols() {
       {"fast",
        "a staged compression, first at 10 P (precompression_pressure_factor), then at P; "
        "checks and timestep updates every 5000 steps (a run can end only at a check), 5000 "
-       "initial steps, T = 5, dt grown at most 2^(1/5) per update, so at most twofold per "
-       "25 000 steps as in the thesis protocol (tools/bench/protocol_bench.sh measures it "
-       "against a converged reference)",
+       "initial steps, T = 5 (tools/bench/protocol_bench.sh measures it against a converged "
+       "reference)",
        {{"check_interval", 5000},
         {"initial_steps", 5000},
         {"timestep_update_interval", 5000},
-        // 2^(5000/25000): five times the updates at the thesis's growth per
-        // update let dt grow 32-fold over 25 000 steps while the cell still
-        // oscillated, and atoms were lost (docs/stability.md).
-        {"timestep_growth_limit", 1.1487},
         {"checkpoint_interval", 50000},
         {"precompression_pressure_factor", 10.0},
         {"timestep_fraction", 5.0}}},

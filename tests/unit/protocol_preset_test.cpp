@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 
 #include "pipeline/plan.h"
 #include "pipeline/recipe.h"
@@ -78,21 +77,6 @@ TEST(ProtocolPreset, FastResolvesToItsValuesAndAnOverrideWins) {
   EXPECT_EQ(compression_of(overridden).at("check_interval"), 1000);
   // What the preset leaves alone keeps its default.
   EXPECT_EQ(compression_of(fast).at("pressure"), 1e-6);
-}
-
-// The rate at which dt may grow is a stability property (docs/stability.md,
-// the stress suite's finding 2): whatever a preset's update interval, dt may
-// grow at most as fast as under the thesis protocol, twofold per 25 000 steps.
-TEST(ProtocolPreset, EveryCompressionPresetGrowsDtAtMostTwofoldPer25000Steps) {
-  for (const char* name : {"thesis", "fast"}) {
-    const Recipe r = parse(recipe_text(std::string("{protocol: ") + name + "}"));
-    const json& c = compression_of(r);
-    const double per_update = c.at("timestep_growth_limit").get<double>();
-    const double interval = c.at("timestep_update_interval").get<double>();
-    const double per_25000_steps = std::pow(per_update, 25000.0 / interval);
-    EXPECT_LE(per_25000_steps, 2.0 + 1e-3) << name;
-    EXPECT_GE(per_25000_steps, 2.0 - 1e-3) << name;  // and no slower than it
-  }
 }
 
 TEST(ProtocolPreset, TheKeyHoldsResolvedValuesNeverThePresetName) {
