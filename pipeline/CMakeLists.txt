@@ -10,11 +10,14 @@ add_library(ppipe_pipeline STATIC
   scene_checks.cpp
   utf8.cpp
   recipe_schema_text.cpp
+  stage_names_text.cpp
   stage_tables_text.cpp
   stage_key.cpp
   plan.cpp
   sqlite_connection.cpp
   results_database.cpp
+  result_names.cpp
+  database_views.cpp
   campaign_manifest.cpp
   campaign_owner.cpp
   worker.cpp

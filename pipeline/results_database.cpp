@@ -6,6 +6,7 @@
 #include <ctime>
 #include <set>
 
+#include "pipeline/database_views.h"
 #include "pipeline/stage_key.h"
 
 namespace fs = std::filesystem;
@@ -88,31 +89,34 @@ ResultsDatabase::ResultsDatabase(const fs::path& file, const stages::StageRegist
 try : connection_((created_ = prepare_file(file), file), false) {
   connection_.execute("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
   if (connection_.scalar_int("PRAGMA user_version") != kDatabaseSchemaVersion) create_schema();
+  for (const stages::Stage* stage : registry.all()) stage_names_.push_back(stage->spec().name);
   create_stage_tables(registry);
+  SqliteTransaction transaction(connection_);
+  store_result_name_aliases(connection_);
+  refresh_generated_views(connection_, tables_, stage_names_);
+  transaction.commit();
 } catch (const std::runtime_error& e) {
   throw std::runtime_error(with_rebuild_hint(file, e.what()));
 }
 
 void ResultsDatabase::create_stage_tables(const stages::StageRegistry& registry) {
+  // The tables only: their views follow the campaigns' sweeps
+  // (refresh_generated_views).
   std::string sql;
   for (const stages::Stage* stage : registry.all()) {
     for (const auto& table : stage->spec().tables) {
       tables_[table.name] = table;
-      std::string columns, selected;
+      std::string columns;
       for (const auto& c : table.columns) {
         const char* type = c.type == stages::ColumnSpec::Type::Real      ? "REAL"
                            : c.type == stages::ColumnSpec::Type::Integer ? "INTEGER"
                                                                          : "TEXT";
         columns += fmt::format(", \"{}\" {}", c.name, type);
-        selected += fmt::format(", t.\"{}\"", c.name);
       }
       sql += fmt::format(
           "CREATE TABLE IF NOT EXISTS \"object_{0}\"(key TEXT NOT NULL{1});\n"
-          "CREATE INDEX IF NOT EXISTS \"object_{0}_key\" ON \"object_{0}\"(key);\n"
-          "CREATE VIEW IF NOT EXISTS \"{0}\" AS SELECT ss.scene_id, s.campaign_id, ss.stage{2} "
-          "FROM scene_stages ss JOIN scenes s ON s.scene_id = ss.scene_id "
-          "JOIN \"object_{0}\" t ON t.key = ss.key WHERE s.active = 1;\n",
-          table.name, columns, selected);
+          "CREATE INDEX IF NOT EXISTS \"object_{0}_key\" ON \"object_{0}\"(key);\n",
+          table.name, columns);
     }
   }
   if (sql.empty()) return;
@@ -219,11 +223,11 @@ CREATE TABLE object_component_results(
   value          REAL,
   unit           TEXT,
   PRIMARY KEY(key, component, name));
-CREATE VIEW results AS
-  SELECT ss.scene_id, s.campaign_id, ss.stage, r.name, r.value, r.unit
-  FROM scene_stages ss JOIN scenes s ON s.scene_id = ss.scene_id
-  JOIN object_results r ON r.key = ss.key
-  WHERE s.active = 1;
+CREATE TABLE result_name_aliases(
+  stage TEXT NOT NULL,
+  name  TEXT NOT NULL,
+  alias TEXT NOT NULL,
+  PRIMARY KEY(stage, alias));
 CREATE VIEW component_results AS
   SELECT ss.scene_id, s.campaign_id, ss.stage, r.component, r.component_name,
          r.name, r.value, r.unit
@@ -231,6 +235,7 @@ CREATE VIEW component_results AS
   JOIN object_component_results r ON r.key = ss.key
   WHERE s.active = 1;
 )SQL");
+  connection_.execute(results_view_sql());
   connection_.execute(fmt::format("PRAGMA user_version = {}", kDatabaseSchemaVersion));
   transaction.commit();
 }
@@ -310,6 +315,7 @@ std::int64_t ResultsDatabase::register_campaign(const std::string& name,
     id.step();
     scene_ids.push_back(id.column_int(0));
   }
+  refresh_generated_views(connection_, tables_, stage_names_);
   transaction.commit();
   return campaign_id;
 }

@@ -20,7 +20,9 @@
 
 namespace ppipe::pipeline {
 
-inline constexpr int kDatabaseSchemaVersion = 1;
+// 2: scene_summary, the swept parameters as columns of the stage tables
+// with a `point`, result_name_aliases and the old spellings in `results`.
+inline constexpr int kDatabaseSchemaVersion = 2;
 
 // Where and when one stage ran.
 struct RunInfo {
@@ -99,6 +101,7 @@ class ResultsDatabase {
   bool created_ = false;  // declared first: set while connection_ is opened
   SqliteConnection connection_;
   std::map<std::string, stages::TableSpec> tables_;
+  std::vector<std::string> stage_names_;  // the registry's, in its order
 };
 
 // The column name for a swept path in `scenes`: "placement.phi0" ->

@@ -32,6 +32,12 @@ std::string table_section(const stages::StageSpec& stage, const stages::TableSpe
     text += fmt::format("| `{}` | {} | {} | {} |\n", c.name, column_type_name(c.type), c.unit,
                         c.doc);
   }
+  for (const auto& c : table.columns) {
+    if (c.name != "point") continue;
+    text +=
+        "\nThe view adds one column per swept parameter of the campaigns in the database, "
+        "named as in `scenes` (`placement_phi0`), its value in `point` (docs/database.md).\n";
+  }
   return text + "\n";
 }
 

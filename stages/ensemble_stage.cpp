@@ -19,7 +19,7 @@ namespace {
 const std::vector<std::string> kSources = {"packing", "lmpm", "sample"};
 // Packing quantities that also become the stage's own scalars, so that the
 // `results` view answers the common questions without the table.
-const std::vector<std::string> kHeadlineQuantities = {"phi", "z", "z_nr"};
+const std::vector<std::string> kHeadlineQuantities = {"phi", "Z", "Z_nr"};
 
 // One quantity over the replicates: a bulk scalar (component < 0) or a
 // per-component scalar of one source.
@@ -64,7 +64,7 @@ std::string component_name(const GroupMember& member, int component) {
 
 EnsembleStage::EnsembleStage() {
   spec_.name = "ensemble";
-  spec_.version = 1;
+  spec_.version = 2;  // 2: the packing's Z and Z_nr (were z, z_nr)
   spec_.section = "ensemble";
   spec_.summary = "mean, standard deviation and confidence intervals over the replicates";
   spec_.inputs = {"sample", "packing", "lmpm"};

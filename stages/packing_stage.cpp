@@ -67,7 +67,10 @@ std::optional<BondedPairRule> bonded_pair_rule(const json& contacts, const json&
 
 PackingStage::PackingStage() {
   spec_.name = "packing";
-  spec_.version = 2;  // 2: pruned_contacts and isostatic_excess
+  // 2: pruned_contacts and isostatic_excess; 3: Z, Z_nr, Z_nr_pruned,
+  // Z_with_bonded and relative_overlap_p99, the LAMMPS stages' spellings
+  // (were z, z_nr, z_nr_pruned, z_with_bonded, p99_relative_overlap).
+  spec_.version = 3;
   spec_.section = "contacts";
   spec_.summary = "packing fraction, contacts, Z, Z_nr, rattlers and overlaps from positions";
   spec_.inputs = {packing_input()};
@@ -163,20 +166,20 @@ StageResult PackingStage::run(const StageContext& context) const {
   result.add("solid_volume", solid, "d_min^3");
   result.add("phi", solid / cell.volume());
   result.add("contacts", static_cast<double>(lists.contacts.size()), "contacts");
-  result.add("z", geometry::mean_coordination_number(counts), "contacts/particle");
-  result.add("z_nr", geometry::nonrattler_coordination_number(counts, min_contacts),
+  result.add("Z", geometry::mean_coordination_number(counts), "contacts/particle");
+  result.add("Z_nr", geometry::nonrattler_coordination_number(counts, min_contacts),
              "contacts/particle");
-  result.add("z_nr_pruned", pruned.mean_coordination, "contacts/particle");
+  result.add("Z_nr_pruned", pruned.mean_coordination, "contacts/particle");
   result.add("nonrattler_fraction_pruned", static_cast<double>(pruned.spheres) / n);
   result.add("pruned_contacts", static_cast<double>(pruned.contacts), "contacts");
   result.add("isostatic_excess", static_cast<double>(pruned.isostatic_excess), "contacts");
   result.add("rattler_fraction", geometry::rattler_fraction(counts, min_contacts));
   result.add("zero_contact_fraction", geometry::zero_contact_fraction(counts));
   result.add("max_relative_overlap", overlaps.max);
-  result.add("p99_relative_overlap", overlaps.percentile_99);
+  result.add("relative_overlap_p99", overlaps.percentile_99);
   result.add("bonded_pairs", static_cast<double>(lists.near_pairs.size()), "pairs");
   result.add("bonded_surface_energy", bonded ? bonded->surface_energy : 0.0, "lj");
-  result.add("z_with_bonded", geometry::mean_coordination_number(counts_with_bonded),
+  result.add("Z_with_bonded", geometry::mean_coordination_number(counts_with_bonded),
              "contacts/particle");
   result.add("rattler_fraction_with_bonded",
              geometry::rattler_fraction(counts_with_bonded, min_contacts));

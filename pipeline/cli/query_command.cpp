@@ -1,7 +1,9 @@
 // `ppipe query "SQL"` or `ppipe query -f FILE|-`: read-only SQL on the
 // results database.
+#include <fmt/format.h>
 #include <sqlite3.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -13,6 +15,7 @@
 #include "pipeline/cli/store_location.h"
 #include "pipeline/cli/table_printer.h"
 #include "pipeline/read_only_database.h"
+#include "pipeline/results_database.h"
 
 namespace ppipe::cli {
 
@@ -53,15 +56,34 @@ void require_distinct_columns(const std::vector<std::string>& columns) {
   }
 }
 
+// A database written by an older ppipe is read as it is (the query
+// writes nothing), but lacks what its schema version added: say so, and
+// how to get it.
+std::string older_schema_note(const std::filesystem::path& store,
+                              pipeline::SqliteConnection& connection) {
+  const auto version = connection.scalar_int("PRAGMA user_version");
+  if (version >= pipeline::kDatabaseSchemaVersion) return "";
+  return fmt::format(
+      "{} has schema version {}, this ppipe writes {} (which adds scene_summary, the swept "
+      "parameters as columns of ensemble_stats and variability, and the renamed results' "
+      "old names in results); the next `ppipe run RECIPE` rebuilds it from the store, or "
+      "delete it and run the query again",
+      (store / "results.sqlite").string(), version, pipeline::kDatabaseSchemaVersion);
+}
+
 int query(const QueryArguments& args) {
   const std::string sql = sql_text(args);
   const auto store = locate_store(args.store, "", StoreNeed::Existing);
   // Opened read-only: SQLite itself refuses any write, whatever the SQL.
   const auto connection = pipeline::open_results_for_reading(store);
+  const std::string older = older_schema_note(store, *connection);
+  if (!older.empty()) std::fprintf(stderr, "ppipe: note: %s\n", older.c_str());
   const char* tail = nullptr;
   sqlite3_stmt* raw = nullptr;
   if (sqlite3_prepare_v2(connection->handle(), sql.c_str(), -1, &raw, &tail) != SQLITE_OK) {
-    throw std::invalid_argument(std::string("SQL error: ") + sqlite3_errmsg(connection->handle()));
+    std::string message = std::string("SQL error: ") + sqlite3_errmsg(connection->handle());
+    if (!older.empty()) message += " (" + older + ")";
+    throw std::invalid_argument(message);
   }
   sqlite3_finalize(raw);
   // Empty, blank or comment-only SQL prepares to no statement at all.

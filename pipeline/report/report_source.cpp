@@ -36,7 +36,8 @@ ReportSource::ReportSource(const fs::path& store_dir, const std::string& campaig
   const std::int64_t version = connection_->scalar_int("PRAGMA user_version");
   if (version != pipeline::kDatabaseSchemaVersion) {
     throw std::runtime_error(fmt::format(
-        "{} has schema version {}, this ppipe reads {}; `ppipe query` rebuilds it from the store",
+        "{} has schema version {}, this ppipe reads {}; the next `ppipe run RECIPE` rebuilds "
+        "it from the store (or delete it, and `ppipe query` rebuilds it)",
         database.string(), version, pipeline::kDatabaseSchemaVersion));
   }
 

@@ -18,16 +18,16 @@ namespace {
 // The quantities drawn, in this order when present: the packing's headline
 // numbers, then the LMPM's estimate. Every other one is in the table.
 const std::vector<std::pair<std::string, std::string>> kQuantities = {
-    {"packing", "phi"},           {"packing", "z"},
-    {"packing", "z_nr"},          {"packing", "rattler_fraction"},
+    {"packing", "phi"},           {"packing", "Z"},
+    {"packing", "Z_nr"},          {"packing", "rattler_fraction"},
     {"lmpm", "phi_lmpm_components"}, {"lmpm", "phi_lmpm_bins"}};
 
 std::string axis_label(const std::string& source, const std::string& quantity) {
   if (quantity == "phi") return "packing fraction φ";
   if (quantity == "phi_lmpm_components") return "φ_{LMPM}, component means";
   if (quantity == "phi_lmpm_bins") return "φ_{LMPM}, size bins";
-  if (quantity == "z") return "coordination number Z";
-  if (quantity == "z_nr") return "non-rattler coordination Z_{nr}";
+  if (quantity == "Z") return "coordination number Z";
+  if (quantity == "Z_nr") return "non-rattler coordination Z_{nr}";
   if (quantity == "rattler_fraction") return "rattler fraction";
   return source + " " + quantity;
 }

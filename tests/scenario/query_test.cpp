@@ -2,6 +2,7 @@
 // refused, and the SQL read from a file or from standard input.
 #include <gtest/gtest.h>
 
+#include "pipeline/sqlite_connection.h"
 #include "tests/scenario/scenario_support.h"
 
 namespace ppipe::testing {
@@ -72,6 +73,37 @@ TEST_F(QueryTest, SqlGivenTwiceOrNotAtAllOrUnreadableIsBadInput) {
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("nope.sql: cannot read it"), std::string::npos) << missing.err;
   EXPECT_EQ(ppipe({"query", "--store", store_, "-f", dir_.path().string()}).exit_code, 2);
+}
+
+TEST_F(QueryTest, AnOlderDatabaseIsReadAsItIsWithANoteAndRebuiltByTheNextRun) {
+  const fs::path database = fs::path(store_) / "results.sqlite";
+  {
+    // What a database of schema version 1 lacks.
+    pipeline::SqliteConnection old(database, false);
+    old.execute("DROP VIEW scene_summary; PRAGMA user_version = 1;");
+  }
+  const auto before = snapshot(store_);
+  const auto count = ppipe({"query", "--store", store_, "--csv", "SELECT COUNT(*) AS n FROM scenes"});
+  EXPECT_EQ(count.exit_code, 0) << count.err;
+  EXPECT_EQ(count.out, "n\n2\n");
+  EXPECT_NE(count.err.find("has schema version 1, this ppipe writes 2"), std::string::npos)
+      << count.err;
+  EXPECT_NE(count.err.find("`ppipe run RECIPE` rebuilds it"), std::string::npos) << count.err;
+  const auto missing = ppipe({"query", "--store", store_, "SELECT * FROM scene_summary"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("no such table: scene_summary (" + database.string() +
+                             " has schema version 1"),
+            std::string::npos)
+      << missing.err;
+  EXPECT_EQ(snapshot(store_), before);  // the query wrote nothing
+  // The next run moves it aside and rebuilds it from the store.
+  ASSERT_EQ(ppipe({"run", (dir_ / "recipe.yaml").string()}).exit_code, 0);
+  EXPECT_TRUE(fs::exists(database.string() + ".schema-v1"));
+  const auto rebuilt = ppipe({"query", "--store", store_, "--csv",
+                              "SELECT scene_id, components_small_mean_um, sample_status FROM "
+                              "scene_summary ORDER BY scene_id"});
+  EXPECT_EQ(rebuilt.err, "");
+  EXPECT_EQ(rebuilt.out, "scene_id,components_small_mean_um,sample_status\n1,4,cached\n2,5,cached\n");
 }
 
 }  // namespace

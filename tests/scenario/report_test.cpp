@@ -133,7 +133,7 @@ TEST_F(ReportTest, SweepCsvIsTheEnsembleMeans) {
                "1 AS series, "
                "'{}' AS other_swept, source, quantity, replicates, excluded, mean, mean_ci_low, "
                "mean_ci_high, std FROM ensemble_stats WHERE component IS NULL AND "
-               "(source, quantity) IN (VALUES ('packing', 'phi'), ('packing', 'z'), ('packing', 'z_nr'), "
+               "(source, quantity) IN (VALUES ('packing', 'phi'), ('packing', 'Z'), ('packing', 'Z_nr'), "
                "('packing', 'rattler_fraction'), ('lmpm', 'phi_lmpm_components'), "
                "('lmpm', 'phi_lmpm_bins')) ORDER BY source, quantity, swept_value");
   EXPECT_EQ(csv("campaign-sweep-sampling-target-n"), direct);

@@ -26,8 +26,8 @@ void add_replicate(GroupRun& run, int replicate, double phi, double z, bool with
   const std::size_t m = run.add_member(kPoint, replicate, kParams, true);
   StageResult packing;
   packing.add("phi", phi);
-  packing.add("z", z, "contacts/particle");
-  if (with_z_nr) packing.add("z_nr", 6.0 + phi, "contacts/particle");
+  packing.add("Z", z, "contacts/particle");
+  if (with_z_nr) packing.add("Z_nr", 6.0 + phi, "contacts/particle");
   packing.add_component(1, "phi", phi / 2);
   testing::write_result(run.input(m, "packing"), packing);
   StageResult lmpm;
@@ -83,7 +83,7 @@ TEST(EnsembleStage, StatisticsOverTheRemainingReplicates) {
   EXPECT_EQ(phi->at("min"), 0.60);
   EXPECT_EQ(phi->at("max"), 0.64);
   // z_nr: replicates 1 and 5 only.
-  const auto* z_nr = find_row(rows, "z_nr", json());
+  const auto* z_nr = find_row(rows, "Z_nr", json());
   ASSERT_NE(z_nr, nullptr);
   EXPECT_EQ(z_nr->at("replicates"), 2);
   EXPECT_EQ(z_nr->at("excluded"), 3);

@@ -60,18 +60,18 @@ TEST(PackingStage, HandBuiltContactsAcrossTiltedBoundaries) {
   EXPECT_NEAR(scalar(result, "phi"), kPi / 6 * (8 + 8 + 1 + 0.125 + 1) / 720.0, 1e-15);
   EXPECT_EQ(scalar(result, "contacts"), 2);
   // Counts 2, 1, 1, 0, 0: Z = 4/5, nobody reaches 4 contacts.
-  EXPECT_DOUBLE_EQ(scalar(result, "z"), 0.8);
-  EXPECT_DOUBLE_EQ(scalar(result, "z_nr"), 0.0);
+  EXPECT_DOUBLE_EQ(scalar(result, "Z"), 0.8);
+  EXPECT_DOUBLE_EQ(scalar(result, "Z_nr"), 0.0);
   EXPECT_DOUBLE_EQ(scalar(result, "rattler_fraction"), 1.0);
   EXPECT_DOUBLE_EQ(scalar(result, "zero_contact_fraction"), 0.4);
   // Relative overlaps delta / min(r): 0.2 / 1 and 0.05 / 0.5; the 99th
   // percentile lies at rank 0.99 between them.
   EXPECT_NEAR(scalar(result, "max_relative_overlap"), 0.2, 1e-12);
-  EXPECT_NEAR(scalar(result, "p99_relative_overlap"), 0.1 + 0.99 * 0.1, 1e-12);
+  EXPECT_NEAR(scalar(result, "relative_overlap_p99"), 0.1 + 0.99 * 0.1, 1e-12);
   // Adhesion off (empty section): no bonded pairs, and the "with bonded"
   // numbers agree.
   EXPECT_EQ(scalar(result, "bonded_pairs"), 0);
-  EXPECT_DOUBLE_EQ(scalar(result, "z_with_bonded"), 0.8);
+  EXPECT_DOUBLE_EQ(scalar(result, "Z_with_bonded"), 0.8);
   EXPECT_NEAR(testing::component_scalar(result, 1, "phi"), kPi / 6 * 2.125 / 720.0, 1e-15);
 
   store::Hdf5Reader in(run.output(kContactFileName));
@@ -93,7 +93,7 @@ TEST(PackingStage, RattlerThresholdIsAParameter) {
   run.set_packing(hand_built());
   run.param("rattler_contacts") = 2;
   const StageResult result = run.run();
-  EXPECT_DOUBLE_EQ(scalar(result, "z_nr"), 2.0);  // only P0 has >= 2
+  EXPECT_DOUBLE_EQ(scalar(result, "Z_nr"), 2.0);  // only P0 has >= 2
   EXPECT_DOUBLE_EQ(scalar(result, "rattler_fraction"), 0.8);
   // Pruned at 2: P1 and P2 go, then P0 has none left; nothing remains.
   EXPECT_EQ(scalar(result, "pruned_contacts"), 0);
@@ -121,9 +121,9 @@ TEST(PackingStage, BondedPairsWithGivenJkrParameters) {
     const StageResult result = run.run();
     EXPECT_EQ(scalar(result, "contacts"), 2);
     EXPECT_EQ(scalar(result, "bonded_pairs"), 1);
-    EXPECT_DOUBLE_EQ(scalar(result, "z_with_bonded"), 6.0 / 5);
+    EXPECT_DOUBLE_EQ(scalar(result, "Z_with_bonded"), 6.0 / 5);
     EXPECT_DOUBLE_EQ(scalar(result, "zero_contact_fraction_with_bonded"), 0.2);
-    EXPECT_DOUBLE_EQ(scalar(result, "z"), 0.8);  // bonded pairs are not contacts
+    EXPECT_DOUBLE_EQ(scalar(result, "Z"), 0.8);  // bonded pairs are not contacts
     store::Hdf5Reader in(run.output(kContactFileName));
     EXPECT_EQ(in.read_ints("bonded/pairs"), (std::vector<std::int32_t>{0, 3}));
     EXPECT_NEAR(in.read_doubles("bonded/gap")[0], 0.02, 1e-12);

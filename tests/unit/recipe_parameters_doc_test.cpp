@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "pipeline/recipe_schema_text.h"
+#include "pipeline/stage_names_text.h"
 #include "pipeline/stage_tables_text.h"
 #include "stages/registry.h"
 
@@ -36,6 +37,29 @@ TEST(DatabaseTablesDoc, MatchesTheStages) {
                             "lmpm_fit_residuals", "lmpm_fit_curve", "compress_exit_criteria"}) {
     EXPECT_NE(generated.find(std::string("## `") + table + "`"), std::string::npos) << table;
   }
+}
+
+// One vocabulary: `ppipe schema` starts with the table of each stage's
+// name, section and output, and docs/recipes.md holds the same table.
+TEST(StageNamesDoc, SchemaAndRecipesMdListTheAliases) {
+  const std::string table = stage_names_markdown(stages::default_registry());
+  // The names that differ (issue: place/placement, tessellate/tessellation,
+  // packing/contacts, the input role packing).
+  for (const char* row : {"| `place` | **`placement`** | `place` | `sample` |",
+                          "| `tessellate` | **`tessellation`** | **`tessellation`** | "
+                          "`packing` = compress or adhere |",
+                          "| `packing` | **`contacts`** | `packing` | `packing` = compress or adhere |",
+                          "| `sample` | **`sampling`** | `sample` | (nothing) |",
+                          "| `compress` | **`compression`** | `compress` | `place` |"}) {
+    EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+  }
+  EXPECT_NE(table.find("is an input *role*, not the stage `packing`"), std::string::npos);
+  EXPECT_NE(recipe_parameters_markdown(stages::default_registry()).find(table), std::string::npos);
+  std::ifstream in(std::string(PPIPE_SOURCE_DIR) + "/docs/recipes.md");
+  std::stringstream recipes;
+  recipes << in.rdbuf();
+  EXPECT_NE(recipes.str().find(table), std::string::npos)
+      << "docs/recipes.md lacks the table `ppipe schema` starts with; copy it there";
 }
 
 }  // namespace
