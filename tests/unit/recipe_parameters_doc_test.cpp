@@ -4,9 +4,11 @@
 // fails here.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "pipeline/recipe.h"
 #include "pipeline/recipe_schema_text.h"
 #include "pipeline/stage_names_text.h"
 #include "pipeline/stage_tables_text.h"
@@ -60,6 +62,21 @@ TEST(StageNamesDoc, SchemaAndRecipesMdListTheAliases) {
   recipes << in.rdbuf();
   EXPECT_NE(recipes.str().find(table), std::string::npos)
       << "docs/recipes.md lacks the table `ppipe schema` starts with; copy it there";
+}
+
+// The names table is an alias list, not a rename: every recipe shipped in
+// recipes/ (written with the section names placement, tessellation,
+// contacts, ...) still loads.
+TEST(StageNamesDoc, EveryShippedRecipeStillLoads) {
+  std::size_t loaded = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(PPIPE_SOURCE_DIR) + "/recipes")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    EXPECT_NO_THROW(load_recipe(entry.path(), stages::default_registry()));
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 8u);  // quickstart, the N-sweeps, packing0-4
 }
 
 }  // namespace
