@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "pipeline/report/figure_families.h"
@@ -59,6 +60,19 @@ std::vector<Figure> report_figures(ReportSource& source, const std::vector<std::
     add(contact_figures(source, *scene));
     add(structure_figures(source, *scene));
     for (std::size_t i = first; i < figures.size(); ++i) figures[i].scene_id = scene->id;
+  }
+  // The packing group (the replicates of the sweep point) of each scene
+  // shown, once, when it has more than the scene itself.
+  std::vector<std::int64_t> groups_drawn;
+  for (const SceneInfo* scene : scenes) {
+    std::vector<const SceneInfo*> members;
+    for (const auto& other : source.scenes()) {
+      if (other.point == scene->point) members.push_back(&other);
+    }
+    if (members.size() < 2) continue;
+    if (std::find(groups_drawn.begin(), groups_drawn.end(), members.front()->id) != groups_drawn.end()) continue;
+    groups_drawn.push_back(members.front()->id);
+    add(group_figures(source, members));
   }
   // The master curves of every scene of the campaign: whether they collapse
   // is the question (Sec. 2.5.1).

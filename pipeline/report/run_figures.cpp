@@ -49,18 +49,21 @@ Figure compression_coordination(ReportSource& source, const SceneInfo& scene, co
                                     "nonrattler_coordination");
   f.data = time_series(run, {"step", "packing_fraction", "mean_coordination",
                              "nonrattler_coordination"});
+  // Room above the largest coordination number and above Z = 6, so that the
+  // isostatic line is never hidden in the frame.
+  const double z_top = std::max(6.0, column_max(f.data, "nonrattler_coordination"));
   f.plot = fmt::format(
       "set xlabel 'step (10^3 steps)'\n"
       "set ylabel 'packing fraction φ'\n"
       "set y2label 'coordination number'\n"
-      "set ytics nomirror\nset y2tics\nset y2range [0:*]\nset yrange [0:*]\n"
+      "set ytics nomirror\nset y2tics\nset y2range [0:{4:.3g}]\nset yrange [0:*]\n"
       "set key bottom right\n"
       "plot DATA using ({0}/1e3):{1} with lines ls 101 title 'φ (left axis)', \\\n"
       "  DATA using ({0}/1e3):{2} axes x1y2 with lines ls 103 title 'Z_{{nr}} (right axis)', \\\n"
       "  DATA using ({0}/1e3):{3} axes x1y2 with lines ls 102 title 'Z (right axis)', \\\n"
       "  6 axes x1y2 with lines ls 104 title 'Z = 6 (isostatic)'\n",
       col("step"), col("packing_fraction"), col("nonrattler_coordination"),
-      col("mean_coordination"));
+      col("mean_coordination"), std::ceil(z_top * 1.1));
   return f;
 }
 

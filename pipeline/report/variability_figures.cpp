@@ -1,7 +1,12 @@
-// Figs. 4.13 and 4.14 (C.10-C.12): the spread of the packing fraction
+// Figs. 4.13-4.15 (C.10-C.12): the spread of the packing fraction
 // against N, from the simulations (with chi-square intervals), the LMPM and
-// the master curve, and the fits (table variability of each blend).
+// the master curve, and the fits (table variability of each blend), and
+// the fits carried beyond the simulated N.
 #include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
 
 #include "pipeline/report/figure_families.h"
 #include "pipeline/report/figure_support.h"
@@ -17,7 +22,7 @@ Figure sigma_against_n(ReportSource& source) {
   f.name = "campaign-sigma-phi-against-n";
   f.group = "Campaign " + source.campaign();
   f.title = "Spread of the packing fraction against N";
-  f.thesis_figures = "Figs. 4.13 and 4.15";
+  f.thesis_figures = "Fig. 4.13";
   f.sql = fmt::format(
       "SELECT point, dense_rank() OVER (ORDER BY point) AS blend, n_particles, replicates, "
       "excluded, phi_mean, sigma_sim, sigma_sim_ci_low, sigma_sim_ci_high, sqrt_n_sigma_sim, "
@@ -71,7 +76,7 @@ Figure sigma_against_n(ReportSource& source) {
   f.plot = "set multiplot layout 1,2\nset logscale x\n" + n_tics + "set xlabel 'number of particles N'\n"
            ""
            "set logscale y\nset ylabel 'standard deviation σ_φ'\n"
-           "set key bottom left font ',10'\nplot " + left + "\n"
+           "set key top right font ',10'\nplot " + left + "\n"
            "unset logscale y\nset ylabel '√N σ_φ'\nset yrange [0:*]\n"
            "set offsets 0, 0, graph 0.35, 0\n"
            "set key top right font ',10'\nplot " + right + "\nunset multiplot\n";
@@ -160,10 +165,151 @@ Figure dstar_distribution(ReportSource& source) {
   return f;
 }
 
+// The fitted scalars of each blend's variability study (table results),
+// by blend (the rank of its point, as in the figures' dense_rank).
+std::map<int, std::map<std::string, double>> fit_scalars(ReportSource& source, const std::string& sql) {
+  std::map<int, std::map<std::string, double>> scalars;
+  const Table table = source.query(sql);
+  for (const auto& row : table.rows) {
+    scalars[static_cast<int>(number(row[1]))][cli::value_text(row[2])] = number(row[3]);
+  }
+  return scalars;
+}
+
+double scalar(const std::map<std::string, double>& values, const std::string& name) {
+  const auto it = values.find(name);
+  return it == values.end() ? NAN : it->second;
+}
+
+// Fig. 4.15: the spreads beyond the simulated N. The stage stores the
+// model spreads (sigma_lmpm, sigma_mc) at the simulated N only, so what is
+// carried beyond them is the fits the stage stored: d_n / sqrt(N) with the
+// interval of d_n, and A N^b; the fitted exponents of the model spreads
+// say how close to N^{-1/2} they fall. Where d_n / sqrt(N) reaches the
+// target spread, n_for_target_sigma, is marked.
+Figure sigma_extrapolation(ReportSource& source) {
+  Figure f;
+  f.name = "campaign-sigma-phi-extrapolation";
+  f.group = "Campaign " + source.campaign();
+  f.title = "Spread of the packing fraction beyond the simulated N";
+  f.thesis_figures = "Fig. 4.15";
+  f.sql = fmt::format(
+      "SELECT point, dense_rank() OVER (ORDER BY point) AS blend, n_particles, replicates, "
+      "sigma_sim, sigma_sim_ci_low, sigma_sim_ci_high, sigma_lmpm, sigma_lmpm_bins, sigma_mc "
+      "FROM variability WHERE campaign_id = {} ORDER BY point, n_particles",
+      source.campaign_id());
+  f.data = source.query(f.sql);
+  if (f.data.rows.empty()) return not_computed(f.name, f.group, f.title, f.thesis_figures, "variability");
+  f.reference_sql = fmt::format(
+      "SELECT v.point, dense_rank() OVER (ORDER BY v.point) AS blend, r.name, r.value FROM results r "
+      "JOIN (SELECT DISTINCT scene_id, point FROM variability WHERE campaign_id = {}) v USING (scene_id) "
+      "WHERE r.stage = 'variability' AND r.name IN ('d_n', 'd_n_ci_low', 'd_n_ci_high', 'prefactor', "
+      "'exponent', 'exponent_lmpm', 'exponent_lmpm_bins', 'exponent_mc', 'target_sigma_phi', "
+      "'n_for_target_sigma', 'n_for_target_sigma_ci_low', 'n_for_target_sigma_ci_high') "
+      "ORDER BY v.point, r.name",
+      source.campaign_id());
+  const auto fits = fit_scalars(source, f.reference_sql);
+  const double blends = column_max(f.data, "blend");
+  const double n_max = column_max(f.data, "n_particles");
+  const double n_min = column_min_positive(f.data, "n_particles");
+  // Far enough to show the trend over two decades and to reach the target
+  // spread's N, but not so far that the simulated points shrink to a corner.
+  double n_far = 100 * n_max;
+  for (const auto& [blend, values] : fits) {
+    const double target_n = scalar(values, "n_for_target_sigma");
+    if (std::isfinite(target_n) && target_n * 2 > n_far) n_far = std::min(target_n * 2, 1e4 * n_max);
+  }
+  f.shows = fmt::format("{} blend(s) of campaign {}; each simulated N over its replicates (column "
+                        "replicates); the fits' scalars from results (the reference SQL)",
+                        static_cast<int>(blends), source.campaign());
+  f.description = fmt::format(
+      "Points: the spreads at the simulated N (sigma_sim with its 95 % chi-square interval, the LMPM's "
+      "and the master curve's over resampled blends; the legend gives the exponent b of a power law "
+      "fitted to each, -1/2 for sigma ~ N^{{-1/2}}). Lines, carried to N = {:.0f}: the fits of sigma_sim, "
+      "d_n / sqrt(N) with the band of d_n's 95 % interval, and A N^b; the dotted lines mark the "
+      "target spread and the N at which d_n / sqrt(N) reaches it (n_for_target_sigma). The model "
+      "spreads are stored at the simulated N only: beyond them only the fits are drawn.",
+      n_far);
+  f.width_px = 1000;
+  f.height_px = 620;
+  const auto exponent = [](const std::map<std::string, double>& values, const std::string& name) {
+    const double b = scalar(values, name);
+    return std::isfinite(b) ? fmt::format(" (b = {:.2f})", b) : std::string();
+  };
+  std::string plot, marks;
+  int arrow = 1;
+  for (int b = 1; b <= static_cast<int>(blends); ++b) {
+    const auto found = fits.find(b);
+    const std::map<std::string, double> values = found == fits.end() ? std::map<std::string, double>{} : found->second;
+    const std::string only = fmt::format("{} == {}", col("blend"), b);
+    const std::string suffix = blends > 1 ? fmt::format(" (blend {})", b) : "";
+    const std::string sep = b > 1 ? ", \\\n  " : "";
+    plot += fmt::format(
+        "{0}DATA using {1}:({2} ? {3} : NaN):({2} ? {4} : NaN):({2} ? {5} : NaN) with yerrorbars ls 107 title {6}, \\\n"
+        "  DATA using {1}:({2} ? {7} : NaN) with points ls 108 title {8}, \\\n"
+        "  DATA using {1}:({2} ? {9} : NaN) with points ls 109 title {10}, \\\n"
+        "  DATA using {1}:({2} ? {11} : NaN) with points ls 110 title {12}",
+        sep, col("n_particles"), only, col("sigma_sim"), col("sigma_sim_ci_low"),
+        col("sigma_sim_ci_high"), gp_string("simulations, 95 % interval" + exponent(values, "exponent") + suffix),
+        col("sigma_lmpm"), gp_string("LMPM, component means" + exponent(values, "exponent_lmpm") + suffix),
+        col("sigma_lmpm_bins"), gp_string("LMPM, size bins" + exponent(values, "exponent_lmpm_bins") + suffix),
+        col("sigma_mc"), gp_string("master curve" + exponent(values, "exponent_mc") + suffix));
+    const double d_n = scalar(values, "d_n");
+    const double d_low = scalar(values, "d_n_ci_low");
+    const double d_high = scalar(values, "d_n_ci_high");
+    const double prefactor = scalar(values, "prefactor");
+    const double b_sim = scalar(values, "exponent");
+    if (std::isfinite(d_low) && std::isfinite(d_high) && d_low > 0) {
+      plot += fmt::format(
+          ", \\\n  '+' using 1:({0:.10g}/sqrt($1)):({1:.10g}/sqrt($1)) with filledcurves "
+          "fs transparent solid 0.18 noborder lc rgb '#000000' title {2}",
+          d_low, d_high, gp_string("d_n 95 % interval" + suffix));
+    }
+    if (std::isfinite(d_n)) {
+      plot += fmt::format(", \\\n  '+' using 1:({:.10g}/sqrt($1)) with lines ls 111 title {}", d_n,
+                          gp_string(fmt::format("d_n / √N, d_n = {:.3g}", d_n) + suffix));
+    }
+    if (std::isfinite(prefactor) && std::isfinite(b_sim)) {
+      plot += fmt::format(
+          ", \\\n  '+' using 1:({:.10g}*$1**({:.10g})) with lines lc rgb '#777777' lw 1.5 dt (2,3) title {}",
+          prefactor, b_sim, gp_string(fmt::format("A N^b, b = {:.2f}", b_sim) + suffix));
+    }
+    const double target = scalar(values, "target_sigma_phi");
+    const double target_n = scalar(values, "n_for_target_sigma");
+    if (std::isfinite(target) && target > 0 && b == 1) {
+      marks += fmt::format("set arrow {0} from graph 0,first {1} to graph 1,first {1} nohead ls 114\n",
+                           arrow++, target);
+    }
+    if (std::isfinite(target) && std::isfinite(target_n) && target_n > 0 && target_n <= n_far) {
+      marks += fmt::format("set arrow {} from {},graph 0 to {},first {} nohead ls 114\n", arrow++,
+                           target_n, target_n, target);
+      const double low = scalar(values, "n_for_target_sigma_ci_low");
+      const double high = scalar(values, "n_for_target_sigma_ci_high");
+      const std::string interval =
+          std::isfinite(low) && std::isfinite(high) ? fmt::format(" (95 %: {:.0f} to {:.0f})", low, high) : "";
+      plot += fmt::format(", \\\n  NaN with lines ls 114 title {}",
+                          gp_string(fmt::format("σ_φ = {:g} at N = {:.0f}{}", target, target_n, interval) + suffix));
+    }
+  }
+  marks += fmt::format(
+      "set arrow {} from {},graph 0 to {},graph 1 nohead lc rgb '#bbbbbb' lw 1.5 dt (2,3)\n"
+      "set label 1 'largest simulated N' at {},graph 0.97 right rotate by 90 offset -0.6,0 "
+      "textcolor rgb '#777777' font ',10'\n",
+      arrow++, n_max, n_max, n_max);
+  f.plot = fmt::format(
+               "set logscale xy\nset xrange [{:g}:{:g}]\nset samples 200\nset format x '10^{{%L}}'\n"
+               "set format y '10^{{%L}}'\nset xlabel 'number of particles N'\n"
+               "set ylabel 'standard deviation σ_φ'\nset key bottom left font ',10'\n",
+               n_min / 1.5, n_far) +
+           marks + "plot " + plot + "\n";
+  return f;
+}
+
 }  // namespace
 
 std::vector<Figure> variability_figures(ReportSource& source) {
-  return {sigma_against_n(source), dstar_scaled_sigma(source), dstar_distribution(source)};
+  return {sigma_against_n(source), sigma_extrapolation(source), dstar_scaled_sigma(source),
+          dstar_distribution(source)};
 }
 
 }  // namespace ppipe::report

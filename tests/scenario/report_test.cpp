@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "store/hdf5_artifact.h"
 #include "tests/scenario/report_support.h"
@@ -43,9 +45,12 @@ const std::map<std::string, std::vector<std::string>> kFigures = {
     {"scene-1-contact-numbers", {"contact number z", "share of the component's particles", "API", "filler"}},
     {"scene-1-content-uniformity", {"sampling radius r", "concentration / bulk", "COV", "Stange", "Hilden", "concentric shells", "concentric shells, volume fraction"}},
     {"scene-1-local-packing", {"local packing fraction", "share of particles", "all", "API", "filler"}},
-    {"campaign-master-curve", {"normalised area A", "normalised volume A", "specific volume e", "scene 1", "scene 6"}},
+    {"campaign-master-curve", {"normalised area A", "normalised volume A", "specific volume e", "target_n=30", "target_n=45"}},
+    {"group-1-master-curve", {"normalised area A", "normalised volume A", "specific volume e", "rep 1 (scene 1)", "rep 3 (scene"}},
+    {"group-1-content-uniformity", {"sampling radius r", "concentration / bulk", "mean over 3 replicates", "COV", "concentric shells, range over replicates", "Stange", "Hilden"}},
     {"campaign-sweep-sampling-target-n", {"sampling.target_n (particles)", "packing fraction", "coordination number Z", "LMPM, size bins"}},
     {"campaign-sigma-phi-against-n", {"number of particles N", "standard deviation", "simulations, 95 % interval", "LMPM, component means", "master curve"}},
+    {"campaign-sigma-phi-extrapolation", {"number of particles N", "standard deviation", "simulations, 95 % interval (b = ", "LMPM, component means (b = ", "master curve (b = ", "95 % interval", "A N", "largest simulated N", "at N = "}},
     {"campaign-dstar-sigma", {"number of particles N", "standard deviation of", "95 % interval", "mean and std over realisations"}},
     {"campaign-dstar-distribution", {"d*", "probability density", "normal ("}},
     {"campaign-lmpm-residuals", {"simulated packing fraction", "LMPM, component means", "LMPM, size bins"}},
@@ -79,7 +84,7 @@ TEST_F(ReportTest, WritesEveryFigureAsPngAndSvgOfThePagesSize) {
 TEST_F(ReportTest, CaptionsNameTheThesisFigureTheScenesAndTheSql) {
   const std::string html = read_file_text(dir() / "index.html");
   for (const char* text : {"corresponds to thesis Fig. 4.2)", "corresponds to thesis Fig. 4.8)",
-                           "corresponds to thesis Figs. 4.13 and 4.15)", "Shows: scene 1 (",
+                           "corresponds to thesis Fig. 4.13)", "corresponds to thesis Fig. 4.15)", "Shows: scene 1 (",
                            "SELECT component_i, name_i, component_j"}) {
     EXPECT_NE(html.find(text), std::string::npos) << text;
   }
@@ -155,15 +160,6 @@ TEST_F(ReportTest, VariabilityCsvIsTheTable) {
                                "ORDER BY point, classes, realisation"));
 }
 
-TEST_F(ReportTest, LmpmFitCsvIsTheTables) {
-  EXPECT_EQ(csv("campaign-lmpm-residuals"),
-            query_csv(store(), "SELECT classes, point, replicate, n_particles, phi, phi_lmpm, residual "
-                               "FROM lmpm_fit_residuals ORDER BY classes, phi_lmpm"));
-  EXPECT_EQ(csv("campaign-lmpm-error-curve"),
-            query_csv(store(), "SELECT classes, n0, mean_residual, rms_residual, max_abs_residual "
-                               "FROM lmpm_fit_curve ORDER BY classes, n0"));
-}
-
 // The columns of a CSV the report wrote (numbers only, header skipped).
 std::vector<std::vector<double>> csv_numbers(const std::string& text) {
   std::vector<std::vector<double>> rows;
@@ -174,10 +170,94 @@ std::vector<std::vector<double>> csv_numbers(const std::string& text) {
     std::vector<double> row;
     std::istringstream fields(line);
     std::string field;
-    while (std::getline(fields, field, ',')) row.push_back(field.empty() ? NAN : std::stod(field));
+    // A text field (a component's name) reads as NaN, as an empty one.
+    while (std::getline(fields, field, ',')) {
+      char* end = nullptr;
+      const double value = std::strtod(field.c_str(), &end);
+      row.push_back(field.empty() || *end != '\0' ? NAN : value);
+    }
     rows.push_back(row);
   }
   return rows;
+}
+
+// The replicates of scene 1's sweep point, found from the scenes table.
+const char* kGroupOfScene1 =
+    "(SELECT scene_id FROM scenes WHERE active = 1 AND point_json = "
+    "(SELECT point_json FROM scenes WHERE scene_id = 1))";
+
+TEST_F(ReportTest, GroupMasterCurveCsvIsTheTableOfTheReplicates) {
+  EXPECT_EQ(query_csv(store(), std::string("SELECT COUNT(*) AS n FROM scenes WHERE scene_id IN ") + kGroupOfScene1),
+            "n\n3\n");
+  EXPECT_EQ(csv("group-1-master-curve"),
+            query_csv(store(), std::string("SELECT scene_id, bin, particles, mean_diameter, normalised_area, "
+                                           "normalised_volume, specific_volume, specific_volume_std FROM "
+                                           "master_curve_bins WHERE scene_id IN ") +
+                                   kGroupOfScene1 + " ORDER BY scene_id, bin"));
+}
+
+TEST_F(ReportTest, GroupUniformityCsvIsTheReplicatesMean) {
+  // Each replicate's ratio to its bulk concentration, then the mean over
+  // the shells all three replicates have.
+  EXPECT_EQ(csv("group-1-content-uniformity"),
+            query_csv(store(), std::string("SELECT component, name, shell, AVG(radius) AS radius, "
+                                           "COUNT(*) AS replicates, "
+                                           "AVG(mean_concentration / bulk_concentration) AS mean_over_bulk, "
+                                           "AVG(p10_concentration / bulk_concentration) AS p10_over_bulk, "
+                                           "AVG(p90_concentration / bulk_concentration) AS p90_over_bulk, "
+                                           "AVG(cov) AS cov, MIN(cov) AS cov_min, MAX(cov) AS cov_max, "
+                                           "AVG(fraction_cov) AS fraction_cov, AVG(stange_cov) AS stange_cov, "
+                                           "AVG(hilden_cov) AS hilden_cov FROM uniformity_curve WHERE scene_id IN ") +
+                                   kGroupOfScene1 + " GROUP BY component, name, shell HAVING COUNT(*) = 3 "
+                                   "ORDER BY component, shell"));
+  // Every shell every replicate has is there (none dropped, none of fewer).
+  const auto rows = csv_numbers(csv("group-1-content-uniformity"));
+  const std::string shells = query_csv(
+      store(), std::string("SELECT COUNT(*) AS n FROM (SELECT component, shell FROM uniformity_curve WHERE "
+                           "scene_id IN ") + kGroupOfScene1 + " GROUP BY component, shell HAVING COUNT(*) = 3)");
+  EXPECT_EQ(shells, "n\n" + std::to_string(rows.size()) + "\n");
+  for (const auto& row : rows) {
+    EXPECT_EQ(row[4], 3.0);
+    EXPECT_LE(row[9], row[8]);  // smallest replicate's COV <= mean <= largest
+    EXPECT_LE(row[8], row[10]);
+  }
+}
+
+// Fig. 4.15: the spreads at the simulated N are the table's; the lines
+// beyond them are the stored fits, d_n / sqrt(N) and A N^b, and the marked
+// N of the target spread is (d_n / target)^2.
+TEST_F(ReportTest, ExtrapolationDrawsTheStoredFits) {
+  EXPECT_EQ(csv("campaign-sigma-phi-extrapolation"),
+            query_csv(store(), "SELECT point, 1 AS blend, n_particles, replicates, sigma_sim, "
+                               "sigma_sim_ci_low, sigma_sim_ci_high, sigma_lmpm, sigma_lmpm_bins, sigma_mc "
+                               "FROM variability ORDER BY n_particles"));
+  const auto fits = csv_numbers(query_csv(
+      store(), "SELECT MAX(CASE name WHEN 'd_n' THEN value END), MAX(CASE name WHEN 'prefactor' THEN value END), "
+               "MAX(CASE name WHEN 'exponent' THEN value END), MAX(CASE name WHEN 'target_sigma_phi' THEN value END), "
+               "MAX(CASE name WHEN 'n_for_target_sigma' THEN value END) FROM results WHERE stage = 'variability'"));
+  ASSERT_EQ(fits.size(), 1u);
+  const double d_n = fits[0][0], prefactor = fits[0][1], exponent = fits[0][2], target = fits[0][3];
+  ASSERT_GT(d_n, 0);
+  const double n_target = (d_n / target) * (d_n / target);
+  EXPECT_NEAR(fits[0][4], n_target, 1e-9 * n_target);
+  const std::string script = read_file_text(dir() / "campaign-sigma-phi-extrapolation.gp");
+  char expected[128];
+  std::snprintf(expected, sizeof expected, "(%.10g/sqrt($1))", d_n);
+  EXPECT_NE(script.find(expected), std::string::npos) << expected;
+  std::snprintf(expected, sizeof expected, "(%.10g*$1**(%.10g))", prefactor, exponent);
+  EXPECT_NE(script.find(expected), std::string::npos) << expected;
+  const SvgContent svg = read_svg(dir() / "campaign-sigma-phi-extrapolation.svg");
+  std::snprintf(expected, sizeof expected, "at N = %.0f", n_target);
+  EXPECT_TRUE(svg.has_text(expected)) << expected;
+}
+
+TEST_F(ReportTest, LmpmFitCsvIsTheTables) {
+  EXPECT_EQ(csv("campaign-lmpm-residuals"),
+            query_csv(store(), "SELECT classes, point, replicate, n_particles, phi, phi_lmpm, residual "
+                               "FROM lmpm_fit_residuals ORDER BY classes, phi_lmpm"));
+  EXPECT_EQ(csv("campaign-lmpm-error-curve"),
+            query_csv(store(), "SELECT classes, n0, mean_residual, rms_residual, max_abs_residual "
+                               "FROM lmpm_fit_curve ORDER BY classes, n0"));
 }
 
 fs::path object_file(const fs::path& store, int scene, const std::string& stage, const std::string& file) {
@@ -265,6 +345,24 @@ TEST(Report, MissingDataAreNotComputedNeverAnError) {
   }
   EXPECT_EQ(png_size(dir / "out" / "scene-1-diameter-distributions.png").first, 900u);
   EXPECT_FALSE(fs::exists(dir / "out" / "scene-1-coordination-matrix.png"));
+}
+
+TEST(Report, GroupFiguresWithoutTheirDataAreNotComputed) {
+  TempDir dir;
+  const auto recipe = write_recipe(dir, small_recipe(2, 100));  // sample and place only, 2 replicates
+  ASSERT_EQ(ppipe({"run", recipe.string(), "-q"}).exit_code, 0);
+  const auto result = ppipe({"report", recipe.string(), "-o", (dir / "out").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::string html = read_file_text(dir / "out" / "index.html");
+  EXPECT_NE(html.find("Packing group of scene 1"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "out" / "group-1-master-curve.png"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "group-1-content-uniformity.png"));
+  // One replicate: no group beside the scene.
+  TempDir single;
+  const auto one = write_recipe(single, small_recipe(1, 100));
+  ASSERT_EQ(ppipe({"run", one.string(), "-q"}).exit_code, 0);
+  ASSERT_EQ(ppipe({"report", one.string(), "-o", (single / "out").string()}).exit_code, 0);
+  EXPECT_EQ(read_file_text(single / "out" / "index.html").find("Packing group"), std::string::npos);
 }
 
 TEST(Report, BadArgumentsExitTwoWithOneLine) {
