@@ -83,7 +83,9 @@ void draw_uniformity(Figure& f, const std::vector<std::string>& names, const Uni
     }
     const std::string only = fmt::format("{} == {}", col("component"), k);
     plot += fmt::format(
+        // Room above the curves for the legend, which would cover them.
         "unset arrow\nunset logscale y\nset format y '%g'\nset yrange [*:*]\n"
+        "set offsets 0, 0, graph 0.3, 0\n"
         "set title {0}\nset xlabel 'sampling radius r (d_{{min}})'\n"
         "set ylabel 'concentration / bulk'\n"
         "plot DATA using {1}:({2} ? {3} : NaN) with lines ls 101 title {6}, \\\n"
@@ -110,7 +112,7 @@ void draw_uniformity(Figure& f, const std::vector<std::string>& names, const Uni
                           col("radius"), only, col("cov_min"), col("cov_max"))
             : std::string();
     plot += fmt::format(
-        "set title {0}\nset ylabel 'COV'\nset logscale y\n"
+        "set title {0}\nset ylabel 'COV'\nset logscale y\nset offsets 0, 0, graph 0.45, 0\n"
         "set format y '10^{{%L}}'\n{1}"
         "plot {10}DATA using {2}:({3} && {4} > 0 ? {4} : NaN) with lines ls 103 title 'concentric shells', \\\n"
         "  DATA using {2}:({3} && {9} > 0 ? {9} : NaN) with lines ls 103 dt 2 title 'concentric shells, volume fraction', \\\n"
