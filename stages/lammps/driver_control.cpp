@@ -77,7 +77,8 @@ json to_json(const DriverControl& c) {
           {"checkpoint_interval", c.checkpoint_interval},
           {"max_steps", c.max_steps},
           {"min_contacts", c.min_contacts},
-          {"watch_pid", c.watch_pid}};
+          {"watch_pid", c.watch_pid},
+          {"expected_ranks", c.expected_ranks}};
 }
 
 DriverControl driver_control_from_json(const json& j) {
@@ -117,6 +118,7 @@ DriverControl driver_control_from_json(const json& j) {
     c.max_steps = j.at("max_steps").get<std::int64_t>();
     c.min_contacts = j.at("min_contacts").get<int>();
     c.watch_pid = j.at("watch_pid").get<int>();
+    c.expected_ranks = j.value("expected_ranks", 0);
 
     require(c.atom_types >= 1, "atom_types must be >= 1");
     require(c.neighbor.skin > 0.0, "neighbor.skin must be > 0");

@@ -30,6 +30,8 @@
 //   max_steps              the run fails (physically invalid) beyond it
 //   min_contacts           contacts that make a non-rattler (4)
 //   watch_pid              stop if this process is gone (0: do not watch)
+//   expected_ranks         the MPI job's size the stage started (optional;
+//                          0: not checked)
 #pragma once
 
 #include <cstdint>
@@ -93,6 +95,10 @@ struct DriverControl {
   std::int64_t max_steps = 8000000;
   int min_contacts = 4;
   int watch_pid = 0;
+  // A launcher without MPI wiring (srun with the plug-in `none`) starts K
+  // independent one-rank drivers, which would all write the same files:
+  // the driver refuses to start unless its MPI job has this many ranks.
+  int expected_ranks = 0;
 };
 
 nlohmann::json to_json(const DriverControl& control);

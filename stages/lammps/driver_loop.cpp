@@ -62,6 +62,7 @@ class DriverRun {
   DriverRun& operator=(const DriverRun&) = delete;
 
   int run();
+  int ranks() const { return ranks_; }
 
  private:
   void command(const std::string& block) { lammps_commands_string(handle_, block.c_str()); }
@@ -486,6 +487,13 @@ int run_driver(const fs::path& control_file) {
   // makes mpirun end them.
   auto* run = new DriverRun(control);
   try {
+    if (control.expected_ranks > 0 && run->ranks() != control.expected_ranks) {
+      throw std::runtime_error(fmt::format(
+          "the launcher started a {}-rank MPI job where {} ranks were asked for (srun without an "
+          "MPI plug-in starts independent copies: set SLURM_MPI_TYPE, e.g. pmix, or "
+          "mpi_launcher: mpirun)",
+          run->ranks(), control.expected_ranks));
+    }
     const int code = run->run();
     delete run;
     return code;
