@@ -19,6 +19,7 @@ add_library(ppipe_pipeline STATIC
   campaign_owner.cpp
   worker.cpp
   job_outcome.cpp
+  job_ranks.cpp
   local_executor.cpp
   slurm/command_runner.cpp
   slurm/slurm_client.cpp

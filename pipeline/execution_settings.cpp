@@ -6,6 +6,7 @@
 
 #include "pipeline/recipe.h"
 #include "pipeline/recipe_values.h"
+#include "stages/lammps/mpi_launch.h"
 
 namespace ppipe::pipeline {
 
@@ -18,7 +19,7 @@ const std::vector<std::string> kExecutionKeys = {
     "executor",           "partition",        "account",         "qos",
     "sbatch_options",     "max_jobs_in_flight", "poll_seconds",  "retries",
     "time_safety_factor", "min_time_minutes", "memory_safety_factor", "min_memory_mb",
-    "stages"};
+    "stages",             "max_mpi_ranks",    "mpi_launcher"};
 const std::vector<std::string> kStageOverrideKeys = {"cpus", "memory_mb", "time_minutes"};
 
 // What ppipe itself passes to sbatch for every array: an option given
@@ -82,6 +83,13 @@ class ExecutionLoader {
                                         slurm.memory_safety_factor);
     slurm.min_memory_mb = integer(node, "min_memory_mb", 1, 100000000, slurm.min_memory_mb);
     if (const YAML::Node stages = node["stages"]) load_stage_overrides(stages, slurm);
+    settings.max_mpi_ranks = integer(node, "max_mpi_ranks", 1, 4096, settings.max_mpi_ranks);
+    if (const YAML::Node value = node["mpi_launcher"]) {
+      ParamSpec spec{.name = "mpi_launcher", .type = ParamType::String, .default_value = "auto"};
+      spec.choices = lammps::mpi_launcher_settings();
+      settings.mpi_launcher =
+          convert_value(value, spec, "execution.mpi_launcher", file_).get<std::string>();
+    }
     return settings;
   }
 

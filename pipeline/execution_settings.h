@@ -42,10 +42,20 @@ struct SlurmSettings {
   std::map<std::string, StageResourceOverride> stages;  // by stage name
 };
 
+// The default of execution.max_mpi_ranks: what `mpi_ranks: auto` may
+// choose at most (N = 16 000 and more), so that a large scene asks a
+// cluster for one ordinary node's share rather than for a wait in the queue.
+inline constexpr int kDefaultMaxMpiRanks = 16;
+
 struct ExecutionSettings {
   ExecutorKind executor = ExecutorKind::Local;
   SourceLocation executor_location;  // line 0 when not given
   SlurmSettings slurm;
+  // Both executors: the most ranks `mpi_ranks: auto` chooses, and how the
+  // LAMMPS driver's ranks are started (auto, mpirun or srun;
+  // stages/lammps/mpi_launch.h). Empty launcher: not given in the recipe.
+  int max_mpi_ranks = kDefaultMaxMpiRanks;
+  std::string mpi_launcher;
 };
 
 // The settings of the recipe's `execution:` section (absent: the defaults).

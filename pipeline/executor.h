@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -46,6 +47,12 @@ class Executor {
   // K-rank stage on this machine takes K). A job larger than the capacity
   // runs alone.
   virtual std::size_t slots_for(const Job& /*job*/) const { return 1; }
+  // The most MPI ranks `mpi_ranks: auto` may give a job of `stage` here:
+  // a local executor's slots, the Slurm job size the recipe sets for the
+  // stage; no limit by default.
+  virtual int rank_limit(const std::string& /*stage*/) const {
+    return std::numeric_limits<int>::max();
+  }
   virtual void start(const Job& job) = 0;
   // Takes over the job an earlier, killed run left computing `job.key`
   // (queued, running, or finished since) instead of starting it again;

@@ -9,6 +9,7 @@
 
 #include <sys/types.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -29,6 +30,10 @@ class LocalExecutor final : public Executor {
   std::size_t running() const override;
   std::size_t slots_for(const Job& job) const override {
     return job.cores > 1 ? static_cast<std::size_t>(job.cores) : 1;
+  }
+  // A K-rank job on fewer than K slots would share cores with itself.
+  int rank_limit(const std::string& /*stage*/) const override {
+    return static_cast<int>(std::max<std::size_t>(1, slots_));
   }
   void start(const Job& job) override;
   // Never takes a job over; refuses (throws) a folder that a Slurm job of

@@ -11,6 +11,7 @@
 
 #include "pipeline/campaign_manifest.h"
 #include "pipeline/interrupt.h"
+#include "pipeline/job_ranks.h"
 #include "pipeline/run_log.h"
 #include "pipeline/stage_key.h"
 #include "pipeline/worker.h"
@@ -76,12 +77,16 @@ std::string Orchestrator::describe(const PlanNode& node) const {
 
 Job Orchestrator::job_for(const PlanNode& node) const {
   Job job{node.key, node.stage, store_.staging_dir(node.key), describe(node)};
-  // A stage that runs MPI names the parameter that holds its ranks.
+  // A stage that runs MPI takes as many cores as it has ranks; `auto`
+  // chooses them from the particles its inputs hold (settled by now).
   if (const stages::Stage* stage = registry_.find(node.stage)) {
     const stages::StageSpec& spec = stage->spec();
-    if (!spec.cost.ranks_param.empty() && node.params.contains(spec.section)) {
-      const json& ranks = node.params[spec.section].value(spec.cost.ranks_param, json());
-      if (ranks.is_number_integer()) job.cores = std::max(1, ranks.get<int>());
+    if (!spec.cost.ranks_param.empty() && !node.group) {
+      std::vector<fs::path> folders;
+      for (const auto& [slot, key] : node.inputs) folders.push_back(store_.object_dir(key));
+      const int limit =
+          std::min(executor_.rank_limit(node.stage), recipe_.execution.max_mpi_ranks);
+      job.cores = job_ranks(spec, node.params, particles_of_inputs(folders), limit);
     }
   }
   return job;
@@ -154,11 +159,15 @@ void Orchestrator::start_job(std::size_t n, Schedule& schedule) {
   } else {
     for (const auto& [slot, key] : node.inputs) inputs[slot] = store_.object_dir(key).string();
   }
+  // The ranks chosen for `auto` reach the stage as its parameter (they
+  // are not in the key).
+  const stages::Stage* stage = registry_.find(node.stage);
+  const json params = stage ? params_with_ranks(stage->spec(), node.params, job.cores) : node.params;
   write_job_file(store_.staging_dir(node.key),
                  {{"stage", node.stage},
                   {"stage_version", node.stage_version},
                   {"key", node.key},
-                  {"params", node.params},
+                  {"params", params},
                   {"inputs", inputs},
                   {"members", members},
                   {"seed", node.seed.value_or(0)},

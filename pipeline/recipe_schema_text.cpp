@@ -35,7 +35,9 @@ std::string rows(const std::string& prefix, const std::vector<stages::ParamSpec>
     const std::string shown = p.default_value.is_null() ? "(none)" : canonical_json(p.default_value);
     std::string doc = p.doc;
     if (!p.affects_result) doc += " (not part of the key: changing it re-runs nothing)";
-    text += fmt::format("| `{}{}` | {} | {} | {} | {} | {} |\n", prefix, p.name, type_name(p.type),
+    std::string type = type_name(p.type);
+    for (const auto& word : p.words) type += " or " + word;
+    text += fmt::format("| `{}{}` | {} | {} | {} | {} | {} |\n", prefix, p.name, type,
                         shown, range_text(p), p.unit, doc);
   }
   return text;

@@ -30,6 +30,18 @@ const char* type_name(ParamType type) {
   return "a value";
 }
 
+// "a whole number", or "a whole number or 'auto'" for a spec with words.
+std::string expected(const ParamSpec& spec) {
+  std::string text = type_name(spec.type);
+  for (const auto& word : spec.words) text += " or '" + word + "'";
+  return text;
+}
+
+bool is_word(const ParamSpec& spec, const std::string& text) {
+  return spec.type != ParamType::String &&
+         std::find(spec.words.begin(), spec.words.end(), text) != spec.words.end();
+}
+
 bool parse_double(const std::string& text, double& value) {
   if (text.empty()) return false;
   char* end = nullptr;
@@ -69,6 +81,12 @@ void check_range(const json& value, const ParamSpec& spec, const std::string& pa
     return;
   }
   if (spec.type == ParamType::Bool || value.is_null()) return;
+  if (value.is_string()) {
+    // A swept or preset word in place of a number.
+    if (is_word(spec, value.get<std::string>())) return;
+    throw RecipeError(where, fmt::format("{} must be {} (got '{}')", path, expected(spec),
+                                         value.get<std::string>()));
+  }
   const double v = value.get<double>();
   const bool below = spec.min && (spec.min_inclusive ? v < *spec.min : v <= *spec.min);
   const bool above = spec.max && (spec.max_inclusive ? v > *spec.max : v >= *spec.max);
@@ -87,15 +105,16 @@ json convert_value(const YAML::Node& node, const ParamSpec& spec, const std::str
   const SourceLocation where = location_of(node, file);
   if (node.IsNull() && spec.default_value.is_null()) return nullptr;
   if (!node.IsScalar()) {
-    throw RecipeError(where, fmt::format("{} must be {}", path, type_name(spec.type)));
+    throw RecipeError(where, fmt::format("{} must be {}", path, expected(spec)));
   }
   const std::string text = node.Scalar();
+  if (is_word(spec, text)) return text;  // a number parameter's word ("auto")
   json value;
   switch (spec.type) {
     case ParamType::Float: {
       double v = 0;
       if (!parse_double(text, v)) {
-        throw RecipeError(where, fmt::format("{} must be a number (got '{}')", path, text));
+        throw RecipeError(where, fmt::format("{} must be {} (got '{}')", path, expected(spec), text));
       }
       value = v;  // stored as a double even when written "1": one canonical form
       break;
@@ -103,7 +122,7 @@ json convert_value(const YAML::Node& node, const ParamSpec& spec, const std::str
     case ParamType::Int: {
       double v = 0;
       if (!parse_double(text, v) || v != std::floor(v) || std::abs(v) > 9.0e15) {
-        throw RecipeError(where, fmt::format("{} must be a whole number (got '{}')", path, text));
+        throw RecipeError(where, fmt::format("{} must be {} (got '{}')", path, expected(spec), text));
       }
       value = static_cast<std::int64_t>(v);
       break;

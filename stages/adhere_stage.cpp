@@ -94,6 +94,7 @@ AdhereStage::AdhereStage() {
   // adhesion ends after 50 000-60 000 steps at every N.
   spec_.cost.cpu_seconds = [](double n) { return 0.0233 * std::pow(n, 1.02); };
   spec_.cost.ranks_param = "mpi_ranks";
+  spec_.cost.particles_per_rank = lammps::kParticlesPerRank;
   spec_.params = {
       {.name = "enabled",
        .type = ParamType::Bool,
@@ -237,7 +238,7 @@ StageResult AdhereStage::run(const StageContext& context) const {
                   released));
   const lammps::DriverControl control = adhesion_control(section, packed, gamma, context, run_dir);
   const json summary = lammps::run_lammps_driver(
-      control, lammps::effective_mpi_ranks(lammps::mpi_ranks_from(section)),
+      control, lammps_stage_ranks(section, packed.size()),
       context.report_progress);
 
   StageResult result = finish_lammps_stage(summary, packed, run_dir, context);

@@ -72,6 +72,7 @@ CompressStage::CompressStage() {
   // more steps as N grows, hence the exponent above 1.
   spec_.cost.cpu_seconds = [](double n) { return 0.0113 * std::pow(n, 1.24); };
   spec_.cost.ranks_param = "mpi_ranks";
+  spec_.cost.particles_per_rank = lammps::kParticlesPerRank;
   spec_.params = lammps::contact_material_params();
   const std::vector<ParamSpec> own = {
       {.name = "pressure",
@@ -194,7 +195,7 @@ StageResult CompressStage::run(const StageContext& context) const {
       lammps_stage_control("compress", section, placed, context, run_dir);
   apply_compression_section(section, control);
   const json summary = lammps::run_lammps_driver(
-      control, lammps::effective_mpi_ranks(lammps::mpi_ranks_from(section)),
+      control, lammps_stage_ranks(section, placed.size()),
       context.report_progress);
   return finish_lammps_stage(summary, placed, run_dir, context);
 }

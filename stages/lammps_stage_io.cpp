@@ -5,10 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "stages/lammps/driver_control.h"
 #include "stages/lammps/lammps_stage_params.h"
 #include "stages/lammps/lammps_stage_results.h"
+#include "stages/lammps/lammps_stage_runner.h"
+#include "stages/stage_ranks.h"
 
 namespace ppipe::stages {
 
@@ -50,6 +53,13 @@ geometry::PeriodicCell periodic_cell_of_state(const ParticleState& state) {
   const auto& h = state.box_h;
   return geometry::PeriodicCell({state.box_origin[0], state.box_origin[1], state.box_origin[2]},
                                 {h[0], h[4], h[8], h[1], h[2], h[5]});
+}
+
+int lammps_stage_ranks(const nlohmann::json& section, std::size_t particles) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return lammps::effective_mpi_ranks(ranks_for(section.at("mpi_ranks"),
+                                               static_cast<double>(particles),
+                                               lammps::kParticlesPerRank, cores));
 }
 
 lammps::DriverControl lammps_stage_control(const std::string& phase, const nlohmann::json& section,

@@ -25,6 +25,12 @@ inline constexpr const char* kLammpsStartDataName = "start.data";
 
 geometry::PeriodicCell periodic_cell_of_state(const ParticleState& state);
 
+// The ranks the driver runs with for `section.mpi_ranks` at `particles`
+// particles, $PPIPE_MPI_RANKS first. In a campaign the orchestrator has
+// already put a count in place of `auto` (capped by the executor and the
+// recipe); a stage run without one caps `auto` by this machine's cores.
+int lammps_stage_ranks(const nlohmann::json& section, std::size_t particles);
+
 // What compress and adhere set alike in their driver control: the phase,
 // the run's identity and folders, the atom types and collection intervals
 // of `start`, the run control of `section` (lammps_stage_params.h), the

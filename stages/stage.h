@@ -40,6 +40,9 @@ struct ParamSpec {
   std::optional<double> max{};
   bool max_inclusive = true;
   std::vector<std::string> choices{};  // allowed strings, for ParamType::String
+  // Words a number parameter also takes in place of a number (`mpi_ranks:
+  // auto`); the value is then that string. Empty: numbers only.
+  std::vector<std::string> words{};
   std::string unit{};
   std::string doc{};
   // false for settings that only shape output (log verbosity, dump
@@ -115,11 +118,14 @@ struct ParamPreset {
 };
 
 // What one run of a stage costs, for the resources a scheduler is asked
-// for: CPU seconds on one core for N particles (a measured fit) and the
-// section parameter that holds its MPI ranks.
+// for: CPU seconds on one core for N particles (a measured fit), the
+// section parameter that holds its MPI ranks, and how many particles one
+// rank should have at least when that parameter is `auto`
+// (stages/stage_ranks.h).
 struct CostModel {
   std::function<double(double particles)> cpu_seconds;  // unset: seconds at most
   std::string ranks_param;  // empty: the stage uses one core
+  double particles_per_rank = 0.0;  // 0: `auto` means one rank
 };
 
 struct StageSpec {

@@ -2,7 +2,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <chrono>
 #include <memory>
 #include <thread>
@@ -21,6 +23,7 @@
 #include "pipeline/slurm/worker_binary.h"
 #include "pipeline/workspace.h"
 #include "stages/lammps/lammps_stage_runner.h"
+#include "stages/lammps/mpi_launch.h"
 #include "stages/registry.h"
 #include "store/file_lock.h"
 
@@ -79,6 +82,13 @@ int run(const RunArguments& args) {
   const auto started = std::chrono::steady_clock::now();
   // Validate before the store is touched: a bad recipe changes nothing.
   const auto recipe = pipeline::load_recipe(args.recipe, stages::default_registry());
+  if (const char* site = std::getenv(lammps::kMpiLauncherVariable); site && *site) {
+    const auto& known = lammps::mpi_launcher_settings();
+    if (std::find(known.begin(), known.end(), site) == known.end()) {
+      throw std::invalid_argument(std::string("$") + lammps::kMpiLauncherVariable +
+                                  " must be auto, mpirun or srun, not '" + site + "'");
+    }
+  }
   pipeline::ExecutorKind kind = recipe.execution.executor;
   if (!args.executor.empty()) kind = *pipeline::executor_kind_from_name(args.executor);
   const std::filesystem::path store_dir =
@@ -109,6 +119,12 @@ int run(const RunArguments& args) {
     }
   }
   lammps::pin_lammps_driver(store_dir / "bin");
+  // The recipe's launcher reaches the stages (here or on a compute node)
+  // through the environment; a site's own $PPIPE_MPI_LAUNCHER wins.
+  if (const char* site = std::getenv(lammps::kMpiLauncherVariable);
+      !recipe.execution.mpi_launcher.empty() && !(site && *site)) {
+    ::setenv(lammps::kMpiLauncherVariable, recipe.execution.mpi_launcher.c_str(), 1);
+  }
   auto printer = pipeline::StatusPrinter::for_stdout(args.quiet);
   pipeline::RunOptions options;
   options.keep_going = args.keep_going;

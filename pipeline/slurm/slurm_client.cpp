@@ -14,7 +14,7 @@ std::vector<std::string> sbatch_arguments(const ArraySubmission& s) {
       "--job-name=" + s.job_name,
       "--array=0-" + std::to_string(s.tasks - 1),
       "--output=" + s.log_pattern.string(),
-      "--ntasks=1",
+      "--ntasks=" + std::to_string(s.resources.tasks),
       "--cpus-per-task=" + std::to_string(s.resources.cpus),
       "--mem=" + std::to_string(s.resources.memory_mb) + "M",
       "--time=" + std::to_string(s.resources.time_minutes),

@@ -14,16 +14,17 @@ namespace ppipe::pipeline {
 
 // What one job (one array task) asks for. Ordered, so that jobs asking
 // alike are grouped into one array.
+// tasks: the MPI ranks of a LAMMPS stage (--ntasks, one cpu each, so
+// that srun or mpirun can start one rank per task); cpus: the cores of
+// its one task for any other stage (--cpus-per-task).
 struct ResourceRequest {
   int cpus = 1;
   int memory_mb = 1024;
   int time_minutes = 10;
-  bool operator<(const ResourceRequest& o) const {
-    return std::tie(cpus, memory_mb, time_minutes) < std::tie(o.cpus, o.memory_mb, o.time_minutes);
-  }
-  bool operator==(const ResourceRequest& o) const {
-    return std::tie(cpus, memory_mb, time_minutes) == std::tie(o.cpus, o.memory_mb, o.time_minutes);
-  }
+  int tasks = 1;
+  auto tied() const { return std::tie(cpus, memory_mb, time_minutes, tasks); }
+  bool operator<(const ResourceRequest& o) const { return tied() < o.tied(); }
+  bool operator==(const ResourceRequest& o) const { return tied() == o.tied(); }
 };
 
 struct ArraySubmission {

@@ -36,8 +36,9 @@ const SlurmTaskState* find_by_script(const std::vector<SlurmTaskState>& tasks,
 }
 
 std::string describe_request(const ResourceRequest& r) {
-  return fmt::format("{} cpu{}, {} MB, {} min", r.cpus, r.cpus == 1 ? "" : "s", r.memory_mb,
-                     r.time_minutes);
+  const std::string cores = r.tasks > 1 ? fmt::format("{} tasks", r.tasks)
+                                        : fmt::format("{} cpu{}", r.cpus, r.cpus == 1 ? "" : "s");
+  return fmt::format("{}, {} MB, {} min", cores, r.memory_mb, r.time_minutes);
 }
 
 }  // namespace

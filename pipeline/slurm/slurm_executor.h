@@ -50,6 +50,14 @@ class SlurmExecutor final : public Executor {
 
   std::size_t capacity() const override { return config_.settings.max_jobs_in_flight; }
   std::size_t running() const override { return waiting_.size() + in_flight_.size(); }
+  // The job size the recipe sets for the stage (execution.stages.<stage>.cpus).
+  int rank_limit(const std::string& stage) const override {
+    const auto override = config_.settings.stages.find(stage);
+    if (override != config_.settings.stages.end() && override->second.cpus) {
+      return *override->second.cpus;
+    }
+    return Executor::rank_limit(stage);
+  }
   void start(const Job& job) override;
   bool adopt(const Job& job) override;
   std::optional<JobOutcome> wait_for_one(std::chrono::milliseconds timeout) override;

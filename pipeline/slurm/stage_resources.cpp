@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pipeline/job_ranks.h"
+#include "stages/stage_ranks.h"
 #include "store/atomic_dir.h"
 
 namespace fs = std::filesystem;
@@ -24,20 +26,28 @@ int floor_times_power_of_two(double needed, int floor) {
 ResourceRequest estimate_resources(const stages::StageSpec& spec, const json& params,
                                    double particles, const SlurmSettings& settings) {
   ResourceRequest request;
-  if (!spec.cost.ranks_param.empty() && params.contains(spec.cost.ranks_param) &&
-      params[spec.cost.ranks_param].is_number_integer()) {
-    request.cpus = std::max(1, params[spec.cost.ranks_param].get<int>());
+  const auto override = settings.stages.find(spec.name);
+  const bool overridden = override != settings.stages.end();
+  const bool mpi = !spec.cost.ranks_param.empty() && params.contains(spec.cost.ranks_param);
+  if (mpi) {
+    // The orchestrator has put the count in place of `auto` in job.json;
+    // an unresolved `auto` (a request made before) is capped alike.
+    const int limit = overridden && override->second.cpus ? *override->second.cpus
+                                                          : kDefaultMaxMpiRanks;
+    request.tasks = stages::ranks_for(params[spec.cost.ranks_param], particles,
+                                      spec.cost.particles_per_rank, limit);
   }
   const double cpu_seconds = spec.cost.cpu_seconds ? spec.cost.cpu_seconds(particles) : 0.0;
-  const double minutes = cpu_seconds / request.cpus * settings.time_safety_factor / 60.0;
+  const double minutes =
+      cpu_seconds / (request.tasks * request.cpus) * settings.time_safety_factor / 60.0;
   request.time_minutes = floor_times_power_of_two(minutes, settings.min_time_minutes);
   const double memory_mb =
       (kBaseMemoryMb + particles * kBytesPerParticleInJob / 1e6) * settings.memory_safety_factor;
   request.memory_mb = floor_times_power_of_two(memory_mb, settings.min_memory_mb);
 
-  const auto override = settings.stages.find(spec.name);
-  if (override != settings.stages.end()) {
-    if (override->second.cpus) request.cpus = *override->second.cpus;
+  if (overridden) {
+    // For an MPI stage the job size is its rank count, chosen above.
+    if (override->second.cpus && !mpi) request.cpus = *override->second.cpus;
     if (override->second.memory_mb) request.memory_mb = *override->second.memory_mb;
     if (override->second.time_minutes) request.time_minutes = *override->second.time_minutes;
   }
@@ -45,20 +55,16 @@ ResourceRequest estimate_resources(const stages::StageSpec& spec, const json& pa
 }
 
 double particles_of_job(const fs::path& job_dir) {
-  double most = 0.0;
+  std::vector<fs::path> folders;
   try {
     const json job = json::parse(store::read_file(job_dir / "job.json"));
     for (const auto& [slot, folder] : job.value("inputs", json::object()).items()) {
-      const json result =
-          json::parse(store::read_file(fs::path(folder.get<std::string>()) / "result.json"));
-      for (const auto& scalar : result.value("scalars", json::array())) {
-        if (scalar.value("name", "") == "n_total") most = std::max(most, scalar.value("value", 0.0));
-      }
+      folders.emplace_back(folder.get<std::string>());
     }
   } catch (const std::exception&) {
-    // An input without a readable result: the floor applies.
+    // No readable job file: the floor applies.
   }
-  return most;
+  return particles_of_inputs(folders);
 }
 
 ResourceRequest resources_for_job(const Job& job, const stages::StageRegistry& registry,

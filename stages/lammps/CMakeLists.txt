@@ -21,6 +21,7 @@ set(PPIPE_LAMMPS_RUNNER_SOURCES
   lammps_stage_params.cpp
   lammps_stage_results.cpp
   lammps_stage_runner.cpp
+  mpi_launch.cpp
   packing_monitor.cpp
   pinned_driver.cpp
   run_artifact.cpp

@@ -91,12 +91,14 @@ std::vector<ParamSpec> run_control_params(double default_max_relative_overlap,
               "uninterrupted one"},
       {.name = "mpi_ranks",
        .type = ParamType::Int,
-       .default_value = 1,
+       .default_value = "auto",
        .min = 1.0,
        .max = 4096.0,
+       .words = {"auto"},
        .unit = "ranks",
-       .doc = "MPI ranks for LAMMPS (mpirun -np K when > 1; $PPIPE_MPI_RANKS overrides); speed "
-              "only",
+       .doc = "MPI ranks for LAMMPS (mpirun or srun with K ranks when > 1); auto: one rank per "
+              "1000 particles, at most the -j slots, the Slurm job size and "
+              "execution.max_mpi_ranks; $PPIPE_MPI_RANKS overrides; speed only",
        .affects_result = false},
   };
 }
@@ -119,8 +121,6 @@ void apply_run_control(const nlohmann::json& section, DriverControl& control) {
   control.unstable_relative_overlap = section.at("unstable_relative_overlap").get<double>();
   control.checkpoint_interval = section.at("checkpoint_interval").get<std::int64_t>();
 }
-
-int mpi_ranks_from(const nlohmann::json& section) { return section.at("mpi_ranks").get<int>(); }
 
 void require_multiple_of(const nlohmann::json& section, const std::string& section_name,
                          const std::string& name, const std::string& base) {

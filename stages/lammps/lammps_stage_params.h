@@ -28,7 +28,15 @@ ContactSettings contact_settings_from(const nlohmann::json& section, ContactMode
 // checkpoint_interval of `control` from the section.
 void apply_run_control(const nlohmann::json& section, DriverControl& control);
 
-int mpi_ranks_from(const nlohmann::json& section);
+// The particles one rank should have at least under `mpi_ranks: auto`
+// (the stages' CostModel::particles_per_rank). Measured on the bimodal
+// scene of Sec. 4.2 (docs/performance.md, "LAMMPS stages"): two ranks run
+// 1.74 times the atom-steps per second of one at N = 2000 (1000 per rank),
+// and break even at N = 500 (250 per rank; 0.97 for compress). The ghost
+// shells that make small sub-domains slow depend on the particles per
+// sub-domain, not on N, so the 1000 per rank of the measured gain is kept
+// at every rank count: N = 1999 runs on 1 rank, 2000 on 2, 10 000 on 10.
+inline constexpr double kParticlesPerRank = 1000.0;
 
 // Throws stages::ParamError naming both recipe parameters unless
 // section[name] is a multiple of section[base] (zero counts as one: "never").

@@ -11,6 +11,7 @@
 
 #include "stages/lammps/child_process.h"
 #include "stages/lammps/driver_outcome.h"
+#include "stages/lammps/mpi_launch.h"
 #include "stages/lammps/pinned_driver.h"
 #include "stages/stage.h"
 #include "store/atomic_dir.h"
@@ -158,17 +159,8 @@ int effective_mpi_ranks(int recipe_ranks) {
 
 std::vector<std::string> driver_command(const fs::path& driver, const fs::path& control_file,
                                         int ranks) {
-  std::vector<std::string> argv;
-  if (ranks > 1) {
-    const char* launcher = std::getenv("PPIPE_MPIRUN");
-    argv = {launcher && *launcher ? launcher : "mpirun", "--oversubscribe", "-np",
-            std::to_string(ranks)};
-    // Open MPI refuses to start as root without being told it is meant.
-    if (::geteuid() == 0) argv.push_back("--allow-run-as-root");
-  }
-  argv.push_back(driver.string());
-  argv.push_back(control_file.string());
-  return argv;
+  if (ranks <= 1) return launch_command({}, driver, control_file, ranks);
+  return launch_command(launch_plan_from_environment(), driver, control_file, ranks);
 }
 
 nlohmann::json run_lammps_driver(const DriverControl& control, int mpi_ranks,
@@ -182,7 +174,9 @@ nlohmann::json run_lammps_driver(const DriverControl& control, int mpi_ranks,
     std::error_code ec;
     fs::remove(dir / stale, ec);
   }
-  write_driver_control(control_file, control);
+  DriverControl launched = control;
+  launched.expected_ranks = std::max(1, mpi_ranks);
+  write_driver_control(control_file, launched);
 
   // A pinned driver runs only as the bytes that match its name; the
   // verified copy lives in the run folder for this attempt only.

@@ -1,5 +1,5 @@
 // The stage side of a LAMMPS run: writes the control file, starts
-// ppipe-lammps (under mpirun when more than one rank is asked for) as a
+// ppipe-lammps (under mpirun or srun when more than one rank is asked for) as a
 // child process with its output in the run folder's lammps.log, relays its
 // progress line, and turns however it ended into a result or a
 // StageFailure: physically invalid for a guard, a missed exit or a LAMMPS
@@ -37,9 +37,9 @@ void pin_lammps_driver(const std::filesystem::path& copies_dir);
 // overrides it for this run.
 int effective_mpi_ranks(int recipe_ranks);
 
-// [mpirun --oversubscribe -np K (--allow-run-as-root when root)] driver
-// control_file; just driver control_file for one rank. $PPIPE_MPIRUN names
-// another launcher program.
+// driver control_file for one rank; for K > 1 under the launcher that
+// launch_plan_from_environment() picks (mpi_launch.h: mpirun, or srun
+// inside a Slurm allocation; $PPIPE_MPIRUN names another mpirun).
 std::vector<std::string> driver_command(const std::filesystem::path& driver,
                                         const std::filesystem::path& control_file, int ranks);
 

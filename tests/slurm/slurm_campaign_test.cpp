@@ -392,6 +392,38 @@ TEST(SlurmCampaign, InterruptLeavesNoJobOfTheCampaignQueued) {
       << stopped.out;
 }
 
+// A compression with two ranks asks Slurm for two tasks, and its driver
+// is started inside the job by srun (mpi_launcher auto; the local
+// cluster's MpiDefault is pmix) as one two-rank MPI job.
+TEST(SlurmCampaign, ATwoRankStageAsksForTwoTasksAndRunsUnderSrun) {
+  REQUIRE_LOCAL_SLURM();
+  TempDir dir;
+  const auto recipe = write_recipe(
+      dir, fault_recipe("slurm-ranks", 300, 1, "{protocol: fast, mpi_ranks: 2}", ""));
+  const fs::path store = dir / ".ppipe";
+  const auto done = ppipe({"run", recipe.string()});
+  ASSERT_EQ(done.exit_code, 0) << done.out << done.err;
+  int two_tasks = 0, one_task = 0;
+  for (const auto& call : sbatch_log("ppipe-slurm-ranks")) {
+    if (call.find("--ntasks=2 --cpus-per-task=1 ") != std::string::npos) ++two_tasks;
+    if (call.find("--ntasks=1 ") != std::string::npos) ++one_task;
+  }
+  EXPECT_EQ(two_tasks, 1);  // compress
+  EXPECT_EQ(one_task, 2);   // sample, place
+  EXPECT_NE(done.out.find("2 tasks, "), std::string::npos) << done.out;
+  const auto ranks = ppipe({"query", "--store", store.string(), "--csv",
+                            "SELECT value FROM results WHERE stage = 'compress' AND name = "
+                            "'mpi_ranks'"});
+  EXPECT_NE(ranks.out.find("2"), std::string::npos) << ranks.out;
+  std::string log;
+  for (const auto& entry : fs::recursive_directory_iterator(store / "objects")) {
+    if (entry.path().filename() == "lammps.log") log += read_text(entry.path());
+  }
+  EXPECT_NE(log.find(": srun --ntasks=2 --cpus-per-task=1 --kill-on-bad-exit=1 "),
+            std::string::npos)
+      << log.substr(0, 2000);
+}
+
 // Last: by now the campaign started after the node-down test has been
 // stopped by its time limit at least once, and finished from its checkpoint.
 TEST(SlurmCampaign, AJobPastItsTimeLimitResumesFromItsCheckpoint) {

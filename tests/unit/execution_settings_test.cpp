@@ -106,14 +106,16 @@ TEST(StageResources, FromTheCostModelRoundedToFloorTimesAPowerOfTwo) {
   // N = 10 000: 0.0113 N^1.24 = 1040 s, x 3 = 52 min -> 80 min (10 x 8).
   const ResourceRequest big = estimate_resources(compress, params, 10000, settings);
   EXPECT_EQ(big.cpus, 1);
+  EXPECT_EQ(big.tasks, 1);
   EXPECT_EQ(big.time_minutes, 80);
   EXPECT_EQ(big.memory_mb, 1024);  // (256 + 20) MB x 2 = 552 MB: the floor
   // N = 500: 25 s: the floor.
   EXPECT_EQ(estimate_resources(compress, params, 500, settings).time_minutes, 10);
-  // Two ranks halve the time and ask for two cores.
+  // Two ranks halve the time and ask for two tasks (one core each).
   params["mpi_ranks"] = 2;
   const ResourceRequest two = estimate_resources(compress, params, 10000, settings);
-  EXPECT_EQ(two.cpus, 2);
+  EXPECT_EQ(two.tasks, 2);
+  EXPECT_EQ(two.cpus, 1);
   EXPECT_EQ(two.time_minutes, 40);
   // N = 1e6 particles: 2 GB x 2 -> 4.5 GB -> 8192 MB.
   EXPECT_EQ(estimate_resources(compress, params, 1e6, settings).memory_mb, 8192);

@@ -99,7 +99,10 @@ SelectTypeParameters=CR_Core
 SchedulerType=sched/backfill
 # Start jobs at once rather than in batches a few seconds apart.
 SchedulerParameters=batch_sched_delay=0
-MpiDefault=none
+# srun starts MPI ranks through PMIx, as on most clusters: Debian's Open
+# MPI 4.1 aborts when srun starts it with the plug-in "none" ("OMPI was not
+# built with SLURM's PMI support"), and takes pmix (not pmi2).
+MpiDefault=pmix
 # No sacct here (as on many clusters): ppipe reads squeue only.
 AccountingStorageType=accounting_storage/none
 JobCompType=jobcomp/filetxt
