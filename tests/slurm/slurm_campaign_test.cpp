@@ -126,10 +126,11 @@ class LocalSlurm : public ::testing::Environment {
     // machine, and the retries (3, each with twice the time) let the
     // resumed run finish. On a machine three times faster the first
     // attempt may end in time, and the test says there was no TIMEOUT:
-    // shorten the timestep further there.
+    // shorten the timestep further there. One rank (auto would give N =
+    // 2000 two), so that the other tests' jobs have the other core.
     const std::string text = fault_recipe(
         "slurm-time-limit", 2000, 1,
-        "{protocol: fast, timestep_fraction: 15, checkpoint_interval: 10000}",
+        "{protocol: fast, timestep_fraction: 15, checkpoint_interval: 10000, mpi_ranks: 1}",
         "  retries: 3\n  stages:\n    compress: {time_minutes: 1}\n");
     time_limit_recipe = write_recipe(limit_dir, text);
     time_limit_pid = start_process({kPpipe, "run", time_limit_recipe.string()},
