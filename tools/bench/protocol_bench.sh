@@ -110,6 +110,7 @@ fast-adhT5W10k|{protocol: fast}|{protocol: fast, timestep_fraction: 5, change_wi
 fast-T3|{protocol: fast, timestep_fraction: 3}|{protocol: fast}
 fast-T3-adhT5W10k|{protocol: fast, timestep_fraction: 3}|{protocol: fast, timestep_fraction: 5, change_window: 10000}
 fast-P30-T3-adhT5W10k|{protocol: fast, precompression_pressure_factor: 30, timestep_fraction: 3}|{protocol: fast, timestep_fraction: 5, change_window: 10000}
+fast-G1.149|{protocol: fast, timestep_growth_limit: 1.1487}|{protocol: fast}
 EOF
 }
 
