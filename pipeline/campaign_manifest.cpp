@@ -12,7 +12,7 @@ namespace ppipe::pipeline {
 
 json campaign_manifest(const Recipe& recipe, const Plan& plan,
                        const std::vector<std::int64_t>& scene_ids,
-                       const std::vector<bool>& node_recorded) {
+                       const std::vector<bool>& node_recorded, const Provenance* provenance) {
   json scenes = json::array();
   for (const Scene& scene : plan.scenes) {
     json point = json::array();
@@ -36,13 +36,15 @@ json campaign_manifest(const Recipe& recipe, const Plan& plan,
                       {"key_text", node.key_text},
                       {"scenes", node.scenes}});
   }
-  return {{"format", kCampaignManifestFormat},
-          {"campaign", recipe.campaign},
-          {"recipe_path", fs::absolute(recipe.file).string()},
-          {"recipe_digest", recipe.text_digest},
-          {"seed", recipe.seed},
-          {"scenes", scenes},
-          {"stages", stages}};
+  json manifest = {{"format", kCampaignManifestFormat},
+                   {"campaign", recipe.campaign},
+                   {"recipe_path", fs::absolute(recipe.file).string()},
+                   {"recipe_digest", recipe.text_digest},
+                   {"seed", recipe.seed},
+                   {"scenes", scenes},
+                   {"stages", stages}};
+  if (provenance) manifest["provenance"] = provenance_json(*provenance);
+  return manifest;
 }
 
 std::filesystem::path campaign_manifest_file(const std::filesystem::path& store_dir,
@@ -91,6 +93,9 @@ StoredCampaign read_campaign_manifest(const fs::path& file) {
     campaign.recipe_path = manifest.at("recipe_path").get<std::string>();
     campaign.recipe_digest = manifest.at("recipe_digest").get<std::string>();
     campaign.seed = manifest.at("seed").get<std::uint64_t>();
+    if (manifest.contains("provenance")) {
+      campaign.provenance = provenance_from_json(manifest.at("provenance"));
+    }
     Plan& plan = campaign.plan;
     for (const auto& s : manifest.at("scenes")) {
       Scene scene;
@@ -157,6 +162,7 @@ std::size_t rebuild_database(store::ContentStore& store, ResultsDatabase& databa
       std::vector<std::int64_t> scene_ids;
       database.register_campaign(campaign.name, campaign.recipe_path, campaign.recipe_digest,
                                  campaign.seed, plan.scenes, scene_ids, campaign.scene_ids);
+      if (campaign.provenance) database.record_provenance(campaign.name, *campaign.provenance);
       std::vector<bool> in_store;
       for (const PlanNode& node : plan.nodes) {
         in_store.push_back(store.lookup(node.key) == store::LookupResult::Valid);

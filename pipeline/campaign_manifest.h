@@ -2,19 +2,23 @@
 // their database ids and the object every (scene, stage) uses. It is what
 // makes the database rebuildable from the store alone.
 //
-// Format 1: {"format": 1, "campaign", "recipe_path", "recipe_digest",
-//   "seed", "scenes": [{"scene_id", "point_digest", "sweep_index",
+// Format 1: {"format": 1, "campaign", "recipe_path", "recipe_digest" (of the
+//   effective recipe), "provenance" (pipeline/provenance.h: the build, the
+//   host, the command line, the recipe's text, its --set overrides and the
+//   effective recipe; absent in manifests written before it was added), "seed", "scenes": [{"scene_id", "point_digest", "sweep_index",
 //   "replicate", "seed", "label", "point": [[path, value]...], "params"}],
 //   "stages": [{"key", "stage", "stage_version", "key_text", "scenes": [scene index...]}]}
 #pragma once
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "pipeline/plan.h"
+#include "pipeline/provenance.h"
 #include "pipeline/results_database.h"
 #include "store/content_store.h"
 
@@ -24,7 +28,8 @@ inline constexpr int kCampaignManifestFormat = 1;
 
 nlohmann::json campaign_manifest(const Recipe& recipe, const Plan& plan,
                                  const std::vector<std::int64_t>& scene_ids,
-                                 const std::vector<bool>& node_recorded);
+                                 const std::vector<bool>& node_recorded,
+                                 const Provenance* provenance = nullptr);
 
 void write_campaign_manifest(const store::ContentStore& store, const std::string& campaign,
                              const nlohmann::json& manifest);
@@ -39,6 +44,7 @@ struct StoredCampaign {
   std::string recipe_path;
   std::string recipe_digest;
   std::uint64_t seed = 0;
+  std::optional<Provenance> provenance;  // absent in older manifests
   Plan plan;  // scenes and the recorded nodes (key, stage, version, key text, scenes)
   std::vector<std::int64_t> scene_ids;
 };

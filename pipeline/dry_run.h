@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pipeline/recipe.h"
+#include "pipeline/run_targets.h"
 #include "stages/registry.h"
 
 namespace ppipe::pipeline {
@@ -22,9 +23,12 @@ struct DryRunReport {
   // dependency order; "+N scenes" when several scenes share it. Scene ids
   // are not shown: a dry run registers no scenes.
   std::vector<std::string> to_run;
+  std::size_t forced = 0;  // of to_run, those --force recomputes
+  std::vector<std::string> left_out;  // TargetSelection::left_out
 };
 
+// `targets`: --scene, --until, --force, as a run would take them.
 DryRunReport dry_run(const Recipe& recipe, const stages::StageRegistry& registry,
-                     const std::filesystem::path& store_dir);
+                     const std::filesystem::path& store_dir, const RunTargets& targets = {});
 
 }  // namespace ppipe::pipeline

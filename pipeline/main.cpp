@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   ppipe::cli::add_gc_command(app, exit_code);
   ppipe::cli::add_lmpm_command(app, exit_code);
   ppipe::cli::add_report_command(app, exit_code);
+  ppipe::cli::add_recipe_command(app, exit_code);
   ppipe::cli::add_schema_command(app, exit_code);
   ppipe::cli::add_worker_command(app, exit_code);
   const auto first = ppipe::cli::read_first_word(app, std::vector<std::string>(argv, argv + argc));

@@ -35,7 +35,17 @@ struct RunningJob {
   std::size_t node = 0;
   store::FileLock lock;
   std::string started_at;
+  std::chrono::steady_clock::time_point began{};  // on the printer's clock
 };
+
+// A node's size for its cost: its (first) scene's sampling.target_n, 0
+// when the recipe gives none.
+std::int64_t size_of(const PlanNode& node, const Plan& plan) {
+  const json& params = plan.scenes[node.scenes.front()].params;
+  if (!params.contains("sampling")) return 0;
+  const json& n = params["sampling"].value("target_n", json());
+  return n.is_number_integer() ? n.get<std::int64_t>() : 0;
+}
 
 }  // namespace
 
@@ -53,6 +63,9 @@ struct Orchestrator::Schedule {
   std::map<std::size_t, std::vector<bool>> member_ok;  // group node -> which members are usable
   std::size_t skipped_groups = 0;
   std::map<std::size_t, int> retried;  // node -> times run again after a lost job
+  std::vector<bool> forced;  // --force: recomputed although the store holds them
+  CostEstimator costs;       // recorded wall times, for the ETA
+  std::chrono::steady_clock::time_point started{};
   std::shared_ptr<spdlog::logger> log;
 };
 
@@ -230,7 +243,18 @@ void Orchestrator::finish_job(const JobOutcome& outcome, Schedule& schedule, Run
     try {
       const fs::path out = store_.staging_dir(node.key) / "out";
       result = json::parse(store::read_file(out / "result.json"));
-      store_.publish(node.key, node.key_text, node.stage, node.stage_version);
+      if (schedule.forced[n]) {
+        using Republished = store::ContentStore::Republished;
+        const Republished how =
+            store_.republish(node.key, node.key_text, node.stage, node.stage_version);
+        if (how == Republished::Unchanged) ++summary.unchanged;
+        schedule.log->info("{} {}: {}", how == Republished::Replaced ? "replaced" : "kept",
+                           description, how == Republished::Replaced
+                                            ? "the recomputed result differs from the stored one"
+                                            : "the recomputed result is the stored one, byte for byte");
+      } else {
+        store_.publish(node.key, node.key_text, node.stage, node.stage_version);
+      }
     } catch (const std::exception& e) {
       status = JobStatus::Failed;
       message = std::string("could not publish the result: ") + e.what();
@@ -238,10 +262,12 @@ void Orchestrator::finish_job(const JobOutcome& outcome, Schedule& schedule, Run
   }
   if (status == JobStatus::Succeeded) {
     database_.record_success(node, scene_ids_, result,
-                             plan_.scenes[node.scenes.front()].params["components"], info, false);
+                             plan_.scenes[node.scenes.front()].params["components"], info, false,
+                             schedule.forced[n]);
     schedule.state[n] = NodeState::Done;
     ++summary.ran;
     schedule.log->info("done {} in {:.2f} s", description, outcome.wall_seconds);
+    schedule.costs.add({node.stage, size_of(node, plan_), outcome.wall_seconds});
     printer_.finished(schedule.finished, schedule.total, description, outcome.wall_seconds);
     for (std::size_t d : schedule.dependents[n]) {
       if (schedule.state[d] == NodeState::Waiting && --schedule.missing_inputs[d] == 0) {
@@ -265,6 +291,41 @@ void Orchestrator::finish_job(const JobOutcome& outcome, Schedule& schedule, Run
   schedule.running.erase(it);  // releases the lock, after publishing
 }
 
+ProgressView Orchestrator::progress_view(const Schedule& schedule) const {
+  const auto now = printer_.now();
+  const auto seconds_since = [&](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(now - t).count();
+  };
+  ProgressView view;
+  view.finished = schedule.finished;
+  view.total = schedule.total;
+  view.elapsed_seconds = seconds_since(schedule.started);
+  std::vector<RemainingStage> remaining;
+  for (const auto& [key, job] : schedule.running) {
+    const PlanNode& node = plan_.nodes[job.node];
+    std::string progress;
+    try {
+      progress = store::read_file(store_.staging_dir(key) / "progress.txt");
+    } catch (...) {
+      // not written yet, or between two atomic replacements
+    }
+    while (!progress.empty() && (progress.back() == '\n' || progress.back() == '\r')) {
+      progress.pop_back();
+    }
+    view.running.push_back(describe(node) + (progress.empty() ? "" : " " + progress));
+    remaining.push_back({schedule.costs.estimate(node.stage, size_of(node, plan_)),
+                         seconds_since(job.began)});
+  }
+  for (std::size_t n = 0; n < plan_.nodes.size(); ++n) {
+    const NodeState state = schedule.state[n];
+    if (state != NodeState::Waiting && state != NodeState::Ready) continue;
+    remaining.push_back({schedule.costs.estimate(plan_.nodes[n].stage, size_of(plan_.nodes[n], plan_)),
+                         0.0});
+  }
+  view.eta_seconds = eta_seconds(remaining, executor_.capacity());
+  return view;
+}
+
 RunSummary Orchestrator::run(const RunOptions& options) {
   RunSummary summary;
   plan_ = make_plan(recipe_, registry_);
@@ -277,9 +338,16 @@ RunSummary Orchestrator::run(const RunOptions& options) {
   for (std::size_t n = 0; n < count; ++n) {
     present[n] = store_.lookup(plan_.nodes[n].key) == store::LookupResult::Valid;
   }
-  const std::vector<bool> needed = needed_nodes(plan_, recipe_, registry_, present);
+  // What the whole campaign needs is recorded (plan, manifest) whatever
+  // this run is asked to do: gc keeps what the other scenes use.
+  const std::vector<bool> needed_by_campaign = needed_nodes(plan_, recipe_, registry_, present);
+  const TargetSelection selection =
+      select_targets(plan_, recipe_, registry_, present, options.targets);
+  const std::vector<bool>& needed = selection.needed;
   std::vector<bool> recorded(count);
-  for (std::size_t n = 0; n < count; ++n) recorded[n] = needed[n] || present[n];
+  for (std::size_t n = 0; n < count; ++n) {
+    recorded[n] = needed_by_campaign[n] || needed[n] || present[n];
+  }
 
   Plan recorded_plan;  // only the nodes worth an entry in the database
   std::vector<bool> recorded_present;
@@ -296,37 +364,46 @@ RunSummary Orchestrator::run(const RunOptions& options) {
                           plan_.scenes[plan_.nodes[n].scenes.front()].params["components"]);
     }
   }
+  const Provenance provenance = provenance_of_this_run(recipe_);
+  database_.record_provenance(recipe_.campaign, provenance);
   write_campaign_manifest(store_, recipe_.campaign,
-                          campaign_manifest(recipe_, plan_, scene_ids_, recorded));
+                          campaign_manifest(recipe_, plan_, scene_ids_, recorded, &provenance));
 
   Schedule schedule;
+  schedule.forced = selection.forced;
   schedule.state.assign(count, NodeState::NotNeeded);
   schedule.missing_inputs.assign(count, 0);
   schedule.dependents.resize(count);
   for (std::size_t n = 0; n < count; ++n) {
     if (!needed[n]) continue;
     ++summary.stages;
-    if (present[n]) {
+    if (present[n] && !selection.forced[n]) {
       schedule.state[n] = NodeState::Cached;
       ++summary.cached;
       continue;
     }
     schedule.state[n] = NodeState::Waiting;
     ++schedule.total;
+    if (selection.forced[n]) ++summary.forced;
     for (const auto& [stage, key] : plan_.nodes[n].inputs) {
       const std::size_t input = plan_.node_by_key[key];
       schedule.dependents[input].push_back(n);
-      if (!present[input]) ++schedule.missing_inputs[n];
+      if (!present[input] || selection.forced[input]) ++schedule.missing_inputs[n];
     }
   }
-  printer_.info(fmt::format("{}: {} scenes, {} stages: {} cached, {} to run", recipe_.campaign,
-                            plan_.scenes.size(), summary.stages, summary.cached,
-                            schedule.total));
+  for (const auto& line : selection.left_out) {
+    printer_.info("not run (not all its scenes are selected): " + line);
+  }
+  printer_.info(fmt::format("{}: {} scenes, {} stages: {} cached, {} to run{}", recipe_.campaign,
+                            plan_.scenes.size(), summary.stages, summary.cached, schedule.total,
+                            summary.forced ? fmt::format(" ({} forced)", summary.forced) : ""));
   if (schedule.total == 0) return summary;
 
   schedule.log = open_run_log(store_.logs_dir() / "ppipe.log");
   schedule.log->flush_on(spdlog::level::info);
   schedule.log->info("campaign {}: {} stages to run", recipe_.campaign, schedule.total);
+  schedule.started = printer_.now();
+  for (const StageCost& cost : database_.recorded_costs()) schedule.costs.add(cost);
   for (std::size_t n = 0; n < count; ++n) {
     if (schedule.state[n] == NodeState::Waiting && schedule.missing_inputs[n] == 0) {
       make_ready(n, schedule);
@@ -363,7 +440,7 @@ RunSummary Orchestrator::run(const RunOptions& options) {
         if (from_blocked) break;  // everything left is blocked: wait a little
         continue;
       }
-      if (store_.lookup(node.key) == store::LookupResult::Valid) {
+      if (!schedule.forced[n] && store_.lookup(node.key) == store::LookupResult::Valid) {
         // Another run published it while we waited for the lock.
         index_stored_object(store_, database_, node, scene_ids_,
                             plan_.scenes[node.scenes.front()].params["components"]);
@@ -377,7 +454,7 @@ RunSummary Orchestrator::run(const RunOptions& options) {
         }
         continue;
       }
-      schedule.running[node.key] = {n, std::move(lock), utc_now_iso8601()};
+      schedule.running[node.key] = {n, std::move(lock), utc_now_iso8601(), printer_.now()};
       try {
         start_job(n, schedule);
       } catch (const std::exception& e) {
@@ -391,22 +468,15 @@ RunSummary Orchestrator::run(const RunOptions& options) {
     }
     if (schedule.running.empty()) {
       if (schedule.stop_starting || (schedule.ready.empty() && blocked.empty())) break;
+      if (printer_.wants_progress()) printer_.progress(progress_view(schedule));
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       continue;
     }
     const auto outcome = executor_.wait_for_one(std::chrono::milliseconds(200));
     if (outcome) {
       finish_job(*outcome, schedule, summary, options);
-    } else if (!schedule.last_started_key.empty() &&
-               schedule.running.count(schedule.last_started_key)) {
-      std::string progress;
-      try {
-        progress = store::read_file(store_.staging_dir(schedule.last_started_key) / "progress.txt");
-      } catch (...) {
-      }
-      const PlanNode& node = plan_.nodes[schedule.running[schedule.last_started_key].node];
-      printer_.status(schedule.finished, schedule.total,
-                      describe(node) + (progress.empty() ? "" : " " + progress));
+    } else if (printer_.wants_progress()) {
+      printer_.progress(progress_view(schedule));
     }
   }
   printer_.done();

@@ -13,6 +13,7 @@
 #include "pipeline/plan.h"
 #include "pipeline/recipe.h"
 #include "pipeline/results_database.h"
+#include "pipeline/run_targets.h"
 #include "pipeline/status_printer.h"
 #include "stages/registry.h"
 #include "store/content_store.h"
@@ -26,11 +27,17 @@ struct RunOptions {
   // How often a job the executor lost (JobStatus::Lost: a node failed, a
   // time limit struck) is run again before it counts as failed.
   int retries = 0;
+  // --scene, --until, --force (pipeline/run_targets.h). The database and
+  // the manifest still record the whole campaign: a partial run forgets
+  // nothing that the rest of the campaign uses.
+  RunTargets targets;
 };
 
 struct RunSummary {
   std::size_t stages = 0;   // distinct stage instances the outputs need
   std::size_t cached = 0;
+  std::size_t forced = 0;   // of the stages to run, those --force recomputes
+  std::size_t unchanged = 0;  // forced ones whose new bytes equal the stored ones
   std::size_t ran = 0;
   std::size_t failed = 0;   // errors and physically invalid results
   std::size_t skipped = 0;  // not run because an input failed
@@ -61,6 +68,7 @@ class Orchestrator {
   void skip_dependents(std::size_t node, const std::string& reason, Schedule& schedule,
                        RunSummary& summary);
   void make_ready(std::size_t node, Schedule& schedule);
+  ProgressView progress_view(const Schedule& schedule) const;
 
   const Recipe& recipe_;
   const stages::StageRegistry& registry_;

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "pipeline/recipe_file.h"
+#include "pipeline/recipe_overrides.h"
 #include "pipeline/recipe_values.h"
 #include "pipeline/recipe_yaml.h"
 #include "pipeline/scene_checks.h"
@@ -136,12 +137,22 @@ class Loader {
   Loader(const std::string& file, const stages::StageRegistry& registry)
       : file_(file), registry_(registry) {}
 
-  Recipe load(const std::string& text) {
-    const YAML::Node root = parse_recipe_yaml(text, file_);
+  Recipe load(const std::string& text, const std::vector<std::string>& assignments) {
+    // The overrides are checked before the file's content, so a bad --set
+    // is reported as such whatever else the file holds.
+    const std::vector<RecipeOverride> overrides = parse_overrides(assignments, registry_);
+    YAML::Node root = parse_recipe_yaml(text, file_);
     if (!root.IsMap()) throw RecipeError({file_, 1, 1}, "a recipe must be a YAML mapping");
+    for (const auto& item : overrides) {
+      overridden_[item.section + "." + item.param] = item.argument;
+    }
+    apply_overrides(root, overrides);
 
     Recipe recipe;
     recipe.file = file_;
+    recipe.text = text;
+    recipe.effective_text = overrides.empty() ? text : recipe_yaml_text(root);
+    recipe.overrides = assignments;
     check_keys(root, allowed_top_level_keys(), "");
     const YAML::Node campaign = root["campaign"];
     if (!campaign) throw RecipeError({file_, 1, 1}, "missing 'campaign' (the campaign's name)");
@@ -171,6 +182,8 @@ class Loader {
     recipe.locations = locations_;
     recipe.params = scene_parameters(recipe, {});
     recipe.sweep = load_sweep(root["sweep"], recipe.params);
+    for (const auto& axis : recipe.sweep.grid) check_not_overridden(axis);
+    for (const auto& axis : recipe.sweep.zip) check_not_overridden(axis);
     recipe.outputs = load_outputs(root["outputs"]);
     std::vector<std::string> stage_names;
     for (const stages::Stage* stage : registry_.all()) stage_names.push_back(stage->spec().name);
@@ -181,6 +194,16 @@ class Loader {
 
  private:
   SourceLocation at(const YAML::Node& node) const { return location_of(node, file_); }
+
+  // A swept value would replace the --set one in every scene.
+  void check_not_overridden(const SweepAxis& axis) const {
+    const auto found = overridden_.find(axis.path);
+    if (found == overridden_.end()) return;
+    throw RecipeError({found->second, 0, 0},
+                      fmt::format("{} is swept in the recipe (at {}:{}:{}); a swept parameter "
+                                  "cannot be set for the run", axis.path, axis.location.file,
+                                  axis.location.line, axis.location.column));
+  }
 
   std::vector<std::string> allowed_top_level_keys() const {
     std::vector<std::string> keys = kTopLevelCoreKeys;
@@ -210,7 +233,10 @@ class Loader {
       const bool given = node && node.IsMap() && node[param.name];
       if (given) {
         given_paths_.insert(path);
-        locations_[path] = at(node[param.name]);
+        const auto overridden = overridden_.find(path);
+        locations_[path] = overridden == overridden_.end()
+                               ? at(node[param.name])
+                               : SourceLocation{overridden->second, 0, 0};
       }
       section[param.name] =
           given ? convert_value(node[param.name], param, path, file_) : param.default_value;
@@ -421,6 +447,7 @@ class Loader {
   const stages::StageRegistry& registry_;
   mutable std::set<std::string> given_paths_;  // filled as load_section reads the file
   mutable std::map<std::string, SourceLocation> locations_;  // Recipe::locations
+  std::map<std::string, std::string> overridden_;  // "section.param" -> its --set argument
 };
 
 }  // namespace
@@ -548,14 +575,16 @@ std::uint64_t max_particles_for_memory() {
 }
 
 Recipe parse_recipe(const std::string& text, const std::string& file_name,
-                    const stages::StageRegistry& registry) {
-  Recipe recipe = Loader(file_name, registry).load(text);
-  recipe.text_digest = store::digest_hex(text);
+                    const stages::StageRegistry& registry,
+                    const std::vector<std::string>& overrides) {
+  Recipe recipe = Loader(file_name, registry).load(text, overrides);
+  recipe.text_digest = store::digest_hex(recipe.effective_text);
   return recipe;
 }
 
-Recipe load_recipe(const std::filesystem::path& file, const stages::StageRegistry& registry) {
-  Recipe recipe = parse_recipe(read_recipe_text(file), file.string(), registry);
+Recipe load_recipe(const std::filesystem::path& file, const stages::StageRegistry& registry,
+                   const std::vector<std::string>& overrides) {
+  Recipe recipe = parse_recipe(read_recipe_text(file), file.string(), registry, overrides);
   recipe.file = file;
   return recipe;
 }

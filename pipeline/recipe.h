@@ -68,7 +68,14 @@ struct Recipe {
   std::set<std::string> given_paths;
   std::vector<SectionPresets> presets;
   std::vector<std::string> outputs;
-  std::string text_digest;  // of the recipe file's bytes
+  // The file's bytes as read, and the recipe the run uses: the same text,
+  // or, with --set overrides, the file with them applied (as YAML that
+  // parses back to this recipe). text_digest is of the effective text: it
+  // is what the campaign records as its recipe.
+  std::string text;
+  std::string effective_text;
+  std::vector<std::string> overrides;  // "placement.phi0=0.1", as given to --set
+  std::string text_digest;  // of effective_text
   SourceLocation components_location;
   // Where the file sets things, for messages about rules across fields:
   // "section" (the section's key), "section.name" (a parameter's value).
@@ -80,9 +87,13 @@ struct Recipe {
 // Parses and validates; throws RecipeError (syntax, unknown key with the
 // nearest valid one, wrong type, out-of-range value, fractions that do not
 // add up, impossible N) naming file, line and column.
-Recipe load_recipe(const std::filesystem::path& file, const stages::StageRegistry& registry);
+// `overrides` are --set arguments ("section.param=value", pipeline/
+// recipe_overrides.h), applied as if the file said them.
+Recipe load_recipe(const std::filesystem::path& file, const stages::StageRegistry& registry,
+                   const std::vector<std::string>& overrides = {});
 Recipe parse_recipe(const std::string& text, const std::string& file_name,
-                    const stages::StageRegistry& registry);
+                    const stages::StageRegistry& registry,
+                    const std::vector<std::string>& overrides = {});
 
 // One sweep point: the swept paths and their values, in recipe order.
 using SweepPoint = std::vector<std::pair<std::string, nlohmann::json>>;

@@ -164,7 +164,19 @@ CREATE TABLE campaigns(
   recipe_digest TEXT,
   seed          INTEGER,
   created_at    TEXT,
-  updated_at    TEXT);
+  updated_at    TEXT,
+  ppipe_version    TEXT,
+  git_commit       TEXT,
+  build_type       TEXT,
+  lammps_version   TEXT,
+  voro_version     TEXT,
+  hdf5_version     TEXT,
+  host             TEXT,
+  command_line     TEXT,
+  recipe_text      TEXT,
+  recipe_overrides TEXT,
+  effective_recipe TEXT,
+  provenance_recorded_at TEXT);
 CREATE TABLE scenes(
   scene_id     INTEGER PRIMARY KEY,
   campaign_id  INTEGER NOT NULL REFERENCES campaigns(campaign_id),
@@ -354,10 +366,45 @@ void ResultsDatabase::record_plan(const Plan& plan, const std::vector<std::int64
   transaction.commit();
 }
 
+void ResultsDatabase::record_provenance(const std::string& campaign, const Provenance& p) {
+  auto update = connection_.prepare(
+      "UPDATE campaigns SET ppipe_version = ?2, git_commit = ?3, build_type = ?4, "
+      "lammps_version = ?5, voro_version = ?6, hdf5_version = ?7, host = ?8, command_line = ?9, "
+      "recipe_text = ?10, recipe_overrides = ?11, effective_recipe = ?12, "
+      "provenance_recorded_at = ?13 WHERE name = ?1");
+  update.bind(1, campaign).bind(2, p.ppipe_version).bind(3, p.git_commit).bind(4, p.build_type)
+      .bind(5, p.lammps_version).bind(6, p.voro_version).bind(7, p.hdf5_version).bind(8, p.host)
+      .bind(9, p.command_line).bind(10, p.recipe_text)
+      .bind(11, nlohmann::json(p.recipe_overrides).dump()).bind(12, p.effective_recipe)
+      .bind(13, p.recorded_at);
+  update.step();
+}
+
+std::vector<StageCost> ResultsDatabase::recorded_costs() {
+  auto query = connection_.prepare(
+      "SELECT r.stage, COALESCE(json_extract(s.params_json, '$.sampling.target_n'), 0), "
+      "r.wall_seconds FROM stage_runs r JOIN scenes s ON s.scene_id = r.scene_id "
+      "WHERE r.status = 'done' AND r.cache_hit = 0 AND r.wall_seconds > 0");
+  std::vector<StageCost> costs;
+  while (query.step()) {
+    costs.push_back({query.column_text(0), query.column_int(1), query.column_double(2)});
+  }
+  return costs;
+}
+
 void ResultsDatabase::record_success(const PlanNode& node, const std::vector<std::int64_t>& scene_ids,
                                      const json& result_json, const json& components,
-                                     const RunInfo& info, bool cache_hit) {
+                                     const RunInfo& info, bool cache_hit, bool recomputed) {
   SqliteTransaction transaction(connection_);
+  if (recomputed) {
+    std::vector<std::string> tables = {"objects", "object_results", "object_component_results"};
+    for (const auto& [name, spec] : tables_) tables.push_back("object_" + name);
+    for (const auto& table : tables) {
+      auto forget = connection_.prepare(fmt::format("DELETE FROM \"{}\" WHERE key = ?1", table));
+      forget.bind(1, node.key);
+      forget.step();
+    }
+  }
   auto object = connection_.prepare(
       "INSERT OR IGNORE INTO objects(key, stage, stage_version, key_text, created_at, "
       "wall_seconds, host) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7)");

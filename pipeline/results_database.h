@@ -14,13 +14,16 @@
 #include <vector>
 
 #include "pipeline/plan.h"
+#include "pipeline/provenance.h"
 #include "pipeline/sqlite_connection.h"
+#include "pipeline/stage_cost.h"
 #include "stages/registry.h"
 #include "stages/stage.h"
 
 namespace ppipe::pipeline {
 
-inline constexpr int kDatabaseSchemaVersion = 1;
+// 2: campaigns gained the provenance columns (pipeline/provenance.h).
+inline constexpr int kDatabaseSchemaVersion = 2;
 
 // Where and when one stage ran.
 struct RunInfo {
@@ -65,17 +68,27 @@ class ResultsDatabase {
                                  std::vector<std::int64_t>& scene_ids,
                                  const std::vector<std::int64_t>& fixed_ids = {});
 
+  // The campaign's provenance, as its latest run recorded it.
+  void record_provenance(const std::string& campaign, const Provenance& provenance);
+
   // Records which object every (scene, stage) uses and its state now:
   // Cached when the object is in the store, Pending otherwise.
   void record_plan(const Plan& plan, const std::vector<std::int64_t>& scene_ids,
                    const std::vector<bool>& node_in_store);
 
   // A finished stage: the object, its results, and a stage run per scene.
+  // `recomputed`: a forced recomputation (`run --force`) of a key that may
+  // be indexed already; its earlier rows are replaced, in the same
+  // transaction, by the new result's.
   void record_success(const PlanNode& node, const std::vector<std::int64_t>& scene_ids,
                       const nlohmann::json& result_json, const nlohmann::json& components,
-                      const RunInfo& run, bool cache_hit);
+                      const RunInfo& run, bool cache_hit, bool recomputed = false);
   void record_failure(const PlanNode& node, const std::vector<std::int64_t>& scene_ids,
                       RunStatus status, const std::string& message, const RunInfo& run);
+
+  // What every stage that ran (not a cache hit) took, with its scene's
+  // sampling.target_n (0 when none): the history behind `run`'s ETA.
+  std::vector<StageCost> recorded_costs();
 
   // Whether the object's results are already indexed.
   bool has_object(const std::string& key);

@@ -88,4 +88,12 @@ bool rename_no_replace(const fs::path& from, const fs::path& to) {
   fail("cannot publish to", to);
 }
 
+void exchange_directories(const fs::path& a, const fs::path& b) {
+  if (::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) != 0) {
+    fail("cannot exchange with", b);
+  }
+  fsync_path(a.parent_path(), O_RDONLY | O_DIRECTORY);
+  fsync_path(b.parent_path(), O_RDONLY | O_DIRECTORY);
+}
+
 }  // namespace ppipe::store

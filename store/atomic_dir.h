@@ -27,4 +27,9 @@ void sync_tree(const std::filesystem::path& dir);
 // same object first). Throws on any other error.
 bool rename_no_replace(const std::filesystem::path& from, const std::filesystem::path& to);
 
+// Swaps the folders `a` and `b` in one step (renameat2 RENAME_EXCHANGE):
+// a reader sees one or the other complete, never neither, never a half.
+// Both must exist; throws otherwise.
+void exchange_directories(const std::filesystem::path& a, const std::filesystem::path& b);
+
 }  // namespace ppipe::store

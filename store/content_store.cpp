@@ -130,9 +130,12 @@ fs::path ContentStore::prepare_output(const std::string& key) {
   return out;
 }
 
-bool ContentStore::publish(const std::string& key, const std::string& key_text,
-                           const std::string& stage, int stage_version) {
-  const fs::path out = staging_dir(key) / "out";
+namespace {
+
+// Writes key.txt and manifest.json into a finished output folder and
+// flushes it; returns the manifest's file list.
+json seal_output(const fs::path& out, const std::string& key, const std::string& key_text,
+                 const std::string& stage, int stage_version) {
   write_file_atomic(out / kKeyTextName, key_text);
   const json manifest = {{"format", kManifestFormatVersion},
                          {"key", key},
@@ -141,6 +144,40 @@ bool ContentStore::publish(const std::string& key, const std::string& key_text,
                          {"files", describe_files(out)}};
   write_file_atomic(out / kManifestName, manifest.dump(1));
   sync_tree(out);
+  return manifest.at("files");
+}
+
+}  // namespace
+
+ContentStore::Republished ContentStore::republish(const std::string& key,
+                                                  const std::string& key_text,
+                                                  const std::string& stage, int stage_version) {
+  const fs::path target = object_dir(key);
+  if (!fs::exists(target)) {
+    return publish(key, key_text, stage, stage_version) ? Republished::Published
+                                                        : Republished::Unchanged;
+  }
+  const fs::path out = staging_dir(key) / "out";
+  const json files = seal_output(out, key, key_text, stage, stage_version);
+  bool same = false;
+  try {
+    same = json::parse(read_file(target / kManifestName)).at("files") == files;
+  } catch (const std::exception&) {
+    same = false;  // an unreadable manifest: the new object replaces it
+  }
+  if (same) {
+    discard_staging(key);
+    return Republished::Unchanged;
+  }
+  exchange_directories(out, target);  // out now holds the old object
+  discard_staging(key);
+  return Republished::Replaced;
+}
+
+bool ContentStore::publish(const std::string& key, const std::string& key_text,
+                           const std::string& stage, int stage_version) {
+  const fs::path out = staging_dir(key) / "out";
+  seal_output(out, key, key_text, stage, stage_version);
   const fs::path target = object_dir(key);
   fs::create_directories(target.parent_path());
   const bool published = rename_no_replace(out, target);

@@ -72,6 +72,18 @@ class ContentStore {
   bool publish(const std::string& key, const std::string& key_text, const std::string& stage,
                int stage_version);
 
+  // For a forced recomputation (`ppipe run --force`) of an object the
+  // store may already hold: seals staging/<key>/out as publish does, and
+  // then, if its files equal the published object's (same names, sizes and
+  // digests), discards it and changes nothing (Unchanged); otherwise swaps
+  // it with the published object in one rename and removes the old one
+  // (Replaced). A missing object is published as by publish (Published).
+  // The only exception to "published objects are never modified", and the
+  // swap is atomic: the object is always the old one or the new one whole.
+  enum class Republished { Published, Unchanged, Replaced };
+  Republished republish(const std::string& key, const std::string& key_text,
+                        const std::string& stage, int stage_version);
+
   // Removes staging/<key> entirely (after a successful publish).
   void discard_staging(const std::string& key);
 

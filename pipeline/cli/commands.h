@@ -25,6 +25,7 @@ void add_gc_command(CLI::App& app, int& exit_code);
 void add_worker_command(CLI::App& app, int& exit_code);
 void add_schema_command(CLI::App& app, int& exit_code);
 void add_report_command(CLI::App& app, int& exit_code);
+void add_recipe_command(CLI::App& app, int& exit_code);
 
 // Runs `body`, turning the project's exceptions into one line on stderr and
 // the matching exit code.

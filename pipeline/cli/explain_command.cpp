@@ -12,6 +12,7 @@
 #include "pipeline/cli/store_location.h"
 #include "pipeline/plan.h"
 #include "pipeline/read_only_database.h"
+#include "pipeline/run_targets.h"
 #include "pipeline/stage_key.h"
 #include "store/content_store.h"
 
@@ -27,11 +28,14 @@ struct ExplainArguments {
   std::int64_t scene = -1;
   std::string stage;
   bool all = false;
+  std::string until;  // as `ppipe run --until`
+  std::string force;  // as `ppipe run --force`
+  std::vector<std::string> sets;  // --set section.param=value, as `ppipe run` takes them
 };
 
 // Why a stage instance will run, or why not; the order is the summary's.
 enum class Reason { NewKey, ParameterChanged, InputChanged, NotIndexed, FailedBefore, Unfinished,
-                    UpToDate, NotNeeded };
+                    Forced, UpToDate, NotNeeded };
 
 const char* reason_in_summary(Reason reason) {
   switch (reason) {
@@ -41,6 +45,7 @@ const char* reason_in_summary(Reason reason) {
     case Reason::NotIndexed: return "key changed";
     case Reason::FailedBefore: return "failed before";
     case Reason::Unfinished: return "unfinished";
+    case Reason::Forced: return "forced";
     case Reason::UpToDate: return "cached";
     case Reason::NotNeeded: return "not needed";
   }
@@ -119,6 +124,9 @@ void print_explanation(const Explanation& e, const pipeline::PlanNode& node) {
     case Reason::Unfinished:
       std::printf("%s: will run: the last attempt did not finish\n", e.who.c_str());
       break;
+    case Reason::Forced:
+      std::printf("%s: will run: forced (stored, computed again)\n", e.who.c_str());
+      break;
     case Reason::NotIndexed:
       std::printf("%s: will run: the key changed (the previous result is not indexed)\n",
                   e.who.c_str());
@@ -138,7 +146,7 @@ void print_explanation(const Explanation& e, const pipeline::PlanNode& node) {
 
 int explain(const ExplainArguments& args) {
   const auto& registry = stages::default_registry();
-  const auto recipe = pipeline::load_recipe(args.recipe, registry);
+  const auto recipe = pipeline::load_recipe(args.recipe, registry, args.sets);
   const std::string stage_filter =
       args.stage.empty() ? "" : resolve_stage_name(args.stage, registry).spec().name;
   const fs::path store_dir = locate_store(args.store, args.recipe, StoreNeed::Existing);
@@ -148,7 +156,12 @@ int explain(const ExplainArguments& args) {
   for (std::size_t n = 0; n < plan.nodes.size(); ++n) {
     present[n] = fs::exists(store::ContentStore::object_dir(store_dir, plan.nodes[n].key));
   }
-  const std::vector<bool> needed = pipeline::needed_nodes(plan, recipe, registry, present);
+  pipeline::RunTargets targets;
+  if (!args.until.empty()) targets.until = resolve_stage_name(args.until, registry, "--until").spec().name;
+  if (!args.force.empty()) targets.force = resolve_stage_name(args.force, registry, "--force").spec().name;
+  const pipeline::TargetSelection selection =
+      pipeline::select_targets(plan, recipe, registry, present, targets);
+  const std::vector<bool>& needed = selection.needed;
 
   auto scene_id_of = database->prepare(
       "SELECT s.scene_id FROM scenes s JOIN campaigns c ON c.campaign_id = s.campaign_id "
@@ -188,7 +201,9 @@ int explain(const ExplainArguments& args) {
       }
       e.last_status = last.status;
       e.last_error = last.error;
-      if (present[it->second]) {
+      if (selection.forced[it->second] && present[it->second]) {
+        e.reason = Reason::Forced;
+      } else if (present[it->second]) {
         e.reason = Reason::UpToDate;
       } else if (!needed[it->second]) {
         e.reason = Reason::NotNeeded;
@@ -215,10 +230,19 @@ void add_explain_command(CLI::App& app, int& exit_code) {
   command->add_option("recipe", args->recipe, "the recipe (YAML)")->required();
   command->add_option("--store", args->store,
                       "the store folder (default: $PPIPE_STORE, else .ppipe/ beside the recipe)");
+  command->add_option("--set", args->sets,
+                      "the recipe with this override, section.param=value, as `ppipe run --set` "
+                      "takes it (repeatable)")
+      ->expected(1)
+      ->take_all();
   command->add_option("--scene", args->scene, "only this scene id");
   command->add_option("--stage", args->stage,
                       "only this stage (its name, recipe section or output name)");
   command->add_flag("--all", args->all, "list the stages that are up to date too");
+  command->add_option("--until", args->until,
+                      "as `ppipe run --until`: only what this stage needs counts as needed");
+  command->add_option("--force", args->force,
+                      "as `ppipe run --force`: this stage and what follows it will run again");
   command->callback([args, &exit_code] {
     make_absolute(args->recipe);
     make_absolute(args->store);

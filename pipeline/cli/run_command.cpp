@@ -10,6 +10,8 @@
 #include "pipeline/campaign_owner.h"
 #include "pipeline/cli/absolute_paths.h"
 #include "pipeline/cli/commands.h"
+#include "pipeline/cli/scene_selection.h"
+#include "pipeline/cli/stage_name.h"
 #include "pipeline/cli/store_location.h"
 #include "pipeline/dry_run.h"
 #include "pipeline/interrupt.h"
@@ -37,7 +39,35 @@ struct RunArguments {
   bool quiet = false;
   bool replace = false;
   std::string executor;  // empty: the recipe's execution.executor
+  std::vector<std::int64_t> scenes;  // --scene, repeatable
+  std::string until;                 // --until STAGE
+  std::string force;                 // --force STAGE
+  std::vector<std::string> sets;     // --set section.param=value, repeatable
 };
+
+// --scene, --until and --force as plan targets, checked against the plan
+// before anything is written (an --until the campaign does not plan is
+// bad input, not a half-registered run).
+pipeline::RunTargets run_targets(const RunArguments& args, const pipeline::Recipe& recipe,
+                                 const std::filesystem::path& store_dir) {
+  const auto& registry = stages::default_registry();
+  pipeline::RunTargets targets;
+  if (!args.until.empty()) targets.until = resolve_stage_name(args.until, registry, "--until").spec().name;
+  if (!args.force.empty()) targets.force = resolve_stage_name(args.force, registry, "--force").spec().name;
+  if (!args.scenes.empty()) {
+    targets.scenes =
+        scenes_by_id(store_dir, recipe.campaign, pipeline::expand_scenes(recipe), args.scenes);
+  }
+  if (targets.any()) {
+    const pipeline::Plan plan = pipeline::make_plan(recipe, registry);
+    // Whether a forced stage is needed does not depend on what is stored
+    // (it and all downstream of it count as absent), so nothing stored is
+    // a fair test of the targets.
+    pipeline::select_targets(plan, recipe, registry, std::vector<bool>(plan.nodes.size(), false),
+                             targets);
+  }
+  return targets;
+}
 
 // Workers run the very file this process runs, through /proc/<pid>/exe:
 // that link opens the orchestrator's own inode even after a rebuild has
@@ -62,15 +92,20 @@ std::string slurm_job_name(const std::string& campaign) {
   return name;
 }
 
-int print_dry_run(const pipeline::Recipe& recipe, const std::filesystem::path& store_dir) {
+int print_dry_run(const pipeline::Recipe& recipe, const std::filesystem::path& store_dir,
+                  const pipeline::RunTargets& targets) {
   // A dry run of a campaign that never ran is a plan of everything; it
   // says there is no store yet, and creates none.
   if (!std::filesystem::exists(store_dir / "FORMAT")) {
     std::fprintf(stderr, "ppipe: no store at %s yet; a run would create it\n", store_dir.c_str());
   }
-  const auto report = pipeline::dry_run(recipe, stages::default_registry(), store_dir);
-  std::printf("%s: %zu scenes, %zu stages: %zu cached, %zu to run\n", recipe.campaign.c_str(),
-              report.scenes, report.stages, report.cached, report.to_run.size());
+  const auto report = pipeline::dry_run(recipe, stages::default_registry(), store_dir, targets);
+  for (const auto& line : report.left_out) {
+    std::printf("not run (not all its scenes are selected): %s\n", line.c_str());
+  }
+  std::printf("%s: %zu scenes, %zu stages: %zu cached, %zu to run%s\n", recipe.campaign.c_str(),
+              report.scenes, report.stages, report.cached, report.to_run.size(),
+              report.forced ? fmt::format(" ({} forced)", report.forced).c_str() : "");
   for (const auto& line : report.to_run) std::printf("would run: %s\n", line.c_str());
   return kExitOk;
 }
@@ -78,13 +113,14 @@ int print_dry_run(const pipeline::Recipe& recipe, const std::filesystem::path& s
 int run(const RunArguments& args) {
   const auto started = std::chrono::steady_clock::now();
   // Validate before the store is touched: a bad recipe changes nothing.
-  const auto recipe = pipeline::load_recipe(args.recipe, stages::default_registry());
+  const auto recipe = pipeline::load_recipe(args.recipe, stages::default_registry(), args.sets);
   pipeline::ExecutorKind kind = recipe.execution.executor;
   if (!args.executor.empty()) kind = *pipeline::executor_kind_from_name(args.executor);
   const std::filesystem::path store_dir =
       locate_store(args.store, args.recipe, StoreNeed::MayCreate);
   pipeline::check_campaign_owner(store_dir, recipe.campaign, recipe.file, args.replace);
-  if (args.dry_run) return print_dry_run(recipe, store_dir);
+  const pipeline::RunTargets targets = run_targets(args, recipe, store_dir);
+  if (args.dry_run) return print_dry_run(recipe, store_dir, targets);
   std::unique_ptr<pipeline::SlurmCommandClient> slurm;
   if (kind == pipeline::ExecutorKind::Slurm) {
     slurm = std::make_unique<pipeline::SlurmCommandClient>();
@@ -112,6 +148,7 @@ int run(const RunArguments& args) {
   auto printer = pipeline::StatusPrinter::for_stdout(args.quiet);
   pipeline::RunOptions options;
   options.keep_going = args.keep_going;
+  options.targets = targets;
   std::unique_ptr<pipeline::Executor> executor;
   if (kind == pipeline::ExecutorKind::Slurm) {
     pipeline::SlurmSettings settings = recipe.execution.slurm;
@@ -146,6 +183,9 @@ int run(const RunArguments& args) {
   // The total the parts add up to: a cached stage is one the store already
   // held, never a failed one (docs/cli.md, "run").
   line += fmt::format(" ({} stages, {:.1f} s)", summary.stages, seconds);
+  if (summary.forced) {
+    line += fmt::format("; {} forced, {} of them unchanged", summary.forced, summary.unchanged);
+  }
   if (summary.interrupted) line += "; interrupted: run the same command again to resume";
   std::printf("%s\n", line.c_str());
   return summary.exit_code();
@@ -173,6 +213,22 @@ void add_run_command(CLI::App& app, int& exit_code) {
                       "where stages run: local (this machine) or slurm (sbatch from here); "
                       "default: the recipe's execution.executor, else local")
       ->check(CLI::IsMember({"local", "slurm"}));
+  command->add_option("--scene", args->scenes,
+                      "only what this scene needs (a scene id, as `ppipe status --scenes` lists; "
+                      "repeatable); a stage over many scenes runs only if all of them are given")
+      ->expected(1)
+      ->take_all();
+  command->add_option("--until", args->until,
+                      "only the stages this stage needs, and it (a stage, its recipe section or "
+                      "its output name)");
+  command->add_option("--force", args->force,
+                      "compute this stage and everything downstream of it again, even if stored "
+                      "(for the selected scenes)");
+  command->add_option("--set", args->sets,
+                      "override a recipe value for this run, section.param=value (repeatable); "
+                      "checked as the file is, and recorded as the campaign's recipe")
+      ->expected(1)
+      ->take_all();
   command->callback([args, &exit_code] {
     make_absolute(args->recipe);
     make_absolute(args->store);

@@ -8,7 +8,8 @@
 namespace ppipe::cli {
 
 const stages::Stage& resolve_stage_name(const std::string& given,
-                                        const stages::StageRegistry& registry) {
+                                        const stages::StageRegistry& registry,
+                                        const std::string& option) {
   if (const auto* stage = registry.find(given)) return *stage;
   // Stage names win over aliases (checked above), sections over outputs.
   const stages::Stage* by_alias = nullptr;
@@ -24,7 +25,7 @@ const stages::Stage& resolve_stage_name(const std::string& given,
     if ((by_alias = registry.provider_of(given))) alias_kind = "the output of";
   }
   if (by_alias) {
-    std::fprintf(stderr, "ppipe: --stage %s is %s stage '%s'\n", given.c_str(),
+    std::fprintf(stderr, "ppipe: %s %s is %s stage '%s'\n", option.c_str(), given.c_str(),
                  alias_kind.c_str(), by_alias->spec().name.c_str());
     return *by_alias;
   }
@@ -39,7 +40,7 @@ const stages::Stage& resolve_stage_name(const std::string& given,
   }
   std::vector<std::string> every = names;
   every.insert(every.end(), aliases.begin(), aliases.end());
-  std::string message = "no stage named '" + given + "'";
+  std::string message = option + ": no stage named '" + given + "'";
   if (const auto near = closest_name(given, every)) message += "; did you mean '" + *near + "'?";
   message += " (stages: " + listed + "; a stage's recipe section or output name works too)";
   throw std::invalid_argument(message);

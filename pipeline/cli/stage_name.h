@@ -12,7 +12,9 @@ namespace ppipe::cli {
 // The stage `given` names. When `given` is not the stage's own name, one
 // line on stderr says which stage it was taken for. An unknown name throws
 // std::invalid_argument listing the stages and the nearest name.
+// `option` names the option in those messages ("--stage", "--until").
 const stages::Stage& resolve_stage_name(const std::string& given,
-                                        const stages::StageRegistry& registry);
+                                        const stages::StageRegistry& registry,
+                                        const std::string& option = "--stage");
 
 }  // namespace ppipe::cli

@@ -28,6 +28,7 @@ struct StatusArguments {
   bool scenes = false;
   bool failed = false;
   bool json = false;
+  std::vector<std::string> sets;  // --set section.param=value, as `ppipe run` takes them
 };
 
 struct Counts {
@@ -147,8 +148,51 @@ ordered_json counts_json(const Counts& c) {
                       {"invalid", c.invalid}, {"skipped", c.skipped}, {"pending", c.pending}};
 }
 
+// The provenance the campaign's last run recorded (docs/database.md,
+// campaigns), as column -> text; empty when it recorded none (a campaign
+// last run by an older ppipe, or one that never ran).
+std::vector<std::pair<std::string, std::string>> recorded_provenance(
+    pipeline::SqliteConnection& database, const std::string& campaign) {
+  static const char* const kColumns[] = {
+      "ppipe_version", "git_commit", "build_type", "lammps_version", "voro_version",
+      "hdf5_version", "host", "command_line", "recipe_overrides", "provenance_recorded_at"};
+  std::string columns;
+  for (const char* column : kColumns) columns += std::string(columns.empty() ? "" : ", ") + column;
+  auto query = database.prepare("SELECT " + columns + " FROM campaigns WHERE name = ?1");
+  query.bind(1, campaign);
+  std::vector<std::pair<std::string, std::string>> fields;
+  if (!query.step() || std::holds_alternative<std::nullptr_t>(query.column(0))) return fields;
+  for (int i = 0; i < static_cast<int>(std::size(kColumns)); ++i) {
+    fields.emplace_back(kColumns[i], query.column_text(i));
+  }
+  return fields;
+}
+
+void print_provenance(const std::vector<std::pair<std::string, std::string>>& fields,
+                      const std::string& campaign) {
+  if (fields.empty()) {
+    std::printf("\nno provenance recorded (the campaign never ran, or its last run was by a ppipe that did not record it)\n");
+    return;
+  }
+  std::map<std::string, std::string> f(fields.begin(), fields.end());
+  std::printf("\nlast run %s on %s: %s\n", f["provenance_recorded_at"].c_str(), f["host"].c_str(),
+              f["command_line"].c_str());
+  std::printf("  ppipe %s, commit %s, %s build; LAMMPS %s, Voro++ %s, HDF5 %s\n",
+              f["ppipe_version"].c_str(), f["git_commit"].c_str(), f["build_type"].c_str(),
+              f["lammps_version"].c_str(), f["voro_version"].c_str(), f["hdf5_version"].c_str());
+  const auto overrides = nlohmann::json::parse(f["recipe_overrides"], nullptr, false);
+  std::string set;
+  if (overrides.is_array()) {
+    for (const auto& item : overrides) set += " --set " + item.get<std::string>();
+  }
+  std::printf("  recipe: %s (`ppipe recipe --campaign %s` prints it)\n",
+              set.empty() ? "the file as it was" : ("the file with" + set).c_str(),
+              campaign.c_str());
+}
+
 void print_json(const pipeline::Recipe& recipe, const CampaignState& state,
-                const pipeline::Plan& plan) {
+                const pipeline::Plan& plan,
+                const std::vector<std::pair<std::string, std::string>>& provenance) {
   ordered_json out;
   out["campaign"] = recipe.campaign;
   out["scenes"] = state.scenes.size();
@@ -194,25 +238,39 @@ void print_json(const pipeline::Recipe& recipe, const CampaignState& state,
         {"key", instance.key}});
   }
   out["failures"] = failures;
+  if (provenance.empty()) {
+    out["provenance"] = nullptr;
+  } else {
+    ordered_json fields = ordered_json::object();
+    for (const auto& [name, value] : provenance) {
+      fields[name] = name == "recipe_overrides" ? ordered_json::parse(value, nullptr, false)
+                                                : ordered_json(value);
+    }
+    out["provenance"] = fields;
+  }
   std::printf("%s\n", out.dump(1).c_str());
 }
 
 int status(const StatusArguments& args) {
-  const auto recipe = pipeline::load_recipe(args.recipe, stages::default_registry());
+  const auto recipe = pipeline::load_recipe(args.recipe, stages::default_registry(), args.sets);
   const auto store_dir = locate_store(args.store, args.recipe, StoreNeed::Existing);
   const auto database = pipeline::open_results_for_reading(store_dir);
   const auto plan = pipeline::make_plan(recipe, stages::default_registry());
   const CampaignState state = pipeline::campaign_state(plan, stages::default_registry(),
                                                        recipe.campaign, *database, store_dir);
 
+  const auto provenance = recorded_provenance(*database, recipe.campaign);
   if (args.json) {
-    print_json(recipe, state, plan);
+    print_json(recipe, state, plan, provenance);
   } else {
     std::printf("campaign %s: %zu scenes, %zu stage instances\n", recipe.campaign.c_str(),
                 plan.scenes.size(), state.instances.size());
     if (args.scenes) print_scene_table(state, plan);
     if (args.failed) print_failures(state, plan);
-    if (!args.scenes && !args.failed) print_stage_table(state);
+    if (!args.scenes && !args.failed) {
+      print_stage_table(state);
+      print_provenance(provenance, recipe.campaign);
+    }
   }
   // A script that watches a campaign learns of a failure from the exit code,
   // as from `ppipe run`'s (physically invalid counts as failed).
@@ -232,6 +290,11 @@ void add_status_command(CLI::App& app, int& exit_code) {
   command->add_option("recipe", args->recipe, "the recipe (YAML)")->required();
   command->add_option("--store", args->store,
                       "the store folder (default: $PPIPE_STORE, else .ppipe/ beside the recipe)");
+  command->add_option("--set", args->sets,
+                      "the recipe with this override, section.param=value, as `ppipe run --set` "
+                      "takes it (repeatable)")
+      ->expected(1)
+      ->take_all();
   auto* scenes = command->add_flag("--scenes", args->scenes,
                                    "one row per scene: its swept values and each stage's state");
   auto* failed = command->add_flag("--failed", args->failed,

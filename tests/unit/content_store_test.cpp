@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/mount.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -253,6 +254,45 @@ TEST(AtomicFile, FullDiskLeavesTheOldContent) {
   expect_refused_write_keeps_the_old_content(limited);
   ::setrlimit(RLIMIT_FSIZE, &saved);
   std::signal(SIGXFSZ, previous);
+}
+
+// `run --force`: a recomputed object replaces the stored one only when its
+// bytes differ, in one swap; equal bytes leave the stored folder as it was.
+TEST(ContentStore, RepublishOfEqualBytesChangesNothing) {
+  TempDir dir;
+  ContentStore store(dir.path());
+  write_text(store.prepare_output(kKey) / "v", "same");
+  ASSERT_TRUE(store.publish(kKey, "k", "fake", 1));
+  struct stat before {};
+  ASSERT_EQ(::stat(store.object_dir(kKey).c_str(), &before), 0);
+  write_text(store.prepare_output(kKey) / "v", "same");
+  EXPECT_EQ(store.republish(kKey, "k", "fake", 1), ContentStore::Republished::Unchanged);
+  struct stat after {};
+  ASSERT_EQ(::stat(store.object_dir(kKey).c_str(), &after), 0);
+  EXPECT_EQ(after.st_ino, before.st_ino);  // the very folder that was published first
+  EXPECT_FALSE(fs::exists(store.staging_dir(kKey)));
+  EXPECT_EQ(store.lookup(kKey), LookupResult::Valid);
+}
+
+TEST(ContentStore, RepublishOfOtherBytesReplacesTheObjectWhole) {
+  TempDir dir;
+  ContentStore store(dir.path());
+  const fs::path first = store.prepare_output(kKey);
+  write_text(first / "v", "old");
+  write_text(first / "only-in-old", "x");
+  ASSERT_TRUE(store.publish(kKey, "k", "fake", 1));
+  write_text(store.prepare_output(kKey) / "v", "new");
+  EXPECT_EQ(store.republish(kKey, "k", "fake", 1), ContentStore::Republished::Replaced);
+  EXPECT_EQ(read_file(store.object_dir(kKey) / "v"), "new");
+  EXPECT_FALSE(fs::exists(store.object_dir(kKey) / "only-in-old"));  // not a merge
+  EXPECT_EQ(store.lookup(kKey), LookupResult::Valid);
+  EXPECT_FALSE(fs::exists(store.staging_dir(kKey)));  // the old one is gone with it
+  EXPECT_EQ(store.list_objects(), std::vector<std::string>{kKey});
+  // A key not yet stored is simply published.
+  const std::string other = "fedcba9876543210fedcba9876543210";
+  write_text(store.prepare_output(other) / "v", "n");
+  EXPECT_EQ(store.republish(other, "k", "fake", 1), ContentStore::Republished::Published);
+  EXPECT_EQ(store.lookup(other), LookupResult::Valid);
 }
 
 }  // namespace

@@ -509,5 +509,50 @@ TEST_F(GroupStageTest, AddingAReplicateRecomputesTheGroup) {
   EXPECT_EQ(result("members"), 3);
 }
 
+// `run --force second`: second and what depends on it run again although
+// stored; `beta.verbosity` is not part of the key but the fake stage adds
+// it to its value, so the recomputed bytes differ from the stored ones.
+TEST_F(OrchestratorTest, ForcedStagesReplaceTheirResultsOnlyWhenTheyDiffer) {
+  ASSERT_EQ(run(fake_recipe()).ran, 5u);
+  // first = a + b = 2, second = c + first = 3, third = d + second = 4.
+  EXPECT_EQ(results(), (std::vector<std::pair<std::string, double>>{
+                           {"first", 2}, {"second", 3}, {"side", 3}, {"third", 4}}));
+  started_.clear();
+  RunOptions force;
+  force.targets.force = "second";
+  const RunSummary forced = run(fake_recipe("beta: {verbosity: 5}\n"), force);
+  EXPECT_EQ(started_, (std::vector<std::string>{"second", "third"}));
+  EXPECT_EQ(forced.ran, 2u);
+  EXPECT_EQ(forced.forced, 2u);
+  EXPECT_EQ(forced.unchanged, 0u);
+  EXPECT_EQ(forced.cached, 3u);  // first, side, tally
+  // second = 1 + 5 + 2 = 8, third = 1 + 8 = 9; one row each, not two.
+  EXPECT_EQ(results(), (std::vector<std::pair<std::string, double>>{
+                           {"first", 2}, {"second", 8}, {"side", 3}, {"third", 9}}));
+  EXPECT_EQ(count("SELECT COUNT(*) FROM objects WHERE stage = 'second'"), 1);
+  // The same again: equal bytes, so nothing changes.
+  started_.clear();
+  const RunSummary again = run(fake_recipe("beta: {verbosity: 5}\n"), force);
+  EXPECT_EQ(again.ran, 2u);
+  EXPECT_EQ(again.unchanged, 2u);
+  EXPECT_EQ(results(), (std::vector<std::pair<std::string, double>>{
+                           {"first", 2}, {"second", 8}, {"side", 3}, {"third", 9}}));
+}
+
+// `run --scene`: only that scene's stages; the group stage waits for a
+// run that selects all its scenes; the database still knows every scene.
+TEST_F(OrchestratorTest, SelectedScenesRunAloneAndTheRestStaysPending) {
+  RunOptions one;
+  one.targets.scenes = {0};
+  const RunSummary first = run(fake_recipe("sweep:\n  replicates: 2\n"), one);
+  EXPECT_EQ(first.ran, 4u);  // first, second, third, side of scene 0
+  EXPECT_EQ(first.stages, 4u);
+  EXPECT_EQ(std::count(started_.begin(), started_.end(), "tally"), 0);
+  EXPECT_EQ(count("SELECT COUNT(*) FROM stage_runs WHERE status = 'pending'"), 5);
+  const RunSummary rest = run(fake_recipe("sweep:\n  replicates: 2\n"));
+  EXPECT_EQ(rest.ran, 5u);  // scene 1's four and the tally
+  EXPECT_EQ(rest.cached, 4u);
+}
+
 }  // namespace
 }  // namespace ppipe::pipeline
