@@ -29,6 +29,12 @@ std::vector<RecipeOverride> parse_overrides(const std::vector<std::string>& assi
     const auto equals = assignment.find('=');
     const std::string path = assignment.substr(0, equals);
     const auto dot = path.find('.');
+    const std::string head = path.substr(0, dot);
+    if (head == "components" || head == "sweep" || head == "execution" || head == "campaign" ||
+        head == "seed" || head == "outputs") {
+      throw RecipeError(where, fmt::format("--set takes the parameters of the stage sections "
+                                           "(section.param); edit the recipe for {}", head));
+    }
     if (equals == std::string::npos || dot == std::string::npos ||
         path.find('.', dot + 1) != std::string::npos || dot == 0 || dot + 1 == path.size()) {
       throw RecipeError(where, "expected section.param=value (a stage's recipe section and one "
@@ -43,13 +49,8 @@ std::vector<RecipeOverride> parse_overrides(const std::vector<std::string>& assi
       if (stage->spec().section == item.section) spec = &stage->spec();
     }
     if (!spec) {
-      std::string hint = nearest_key_hint(item.section, sections);
-      if (item.section == "components" || item.section == "sweep" ||
-          item.section == "execution") {
-        hint = " (--set takes the parameters of the stage sections; edit the recipe for " +
-               item.section + ")";
-      }
-      throw RecipeError(where, fmt::format("unknown key '{}'{}", item.section, hint));
+      throw RecipeError(where, fmt::format("unknown key '{}'{}", item.section,
+                                           nearest_key_hint(item.section, sections)));
     }
     const stages::ParamSpec* param = nullptr;
     std::vector<std::string> names;

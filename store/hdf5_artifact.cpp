@@ -50,8 +50,13 @@ void write_dataset(hid_t file, const std::string& path, hid_t type, const void* 
                H5Sclose);
   Handle links(checked(H5Pcreate(H5P_LINK_CREATE), "property list"), H5Pclose);
   check(H5Pset_create_intermediate_group(links.get(), 1), "intermediate groups");
-  Handle set(checked(H5Dcreate2(file, path.c_str(), type, space.get(), links.get(), H5P_DEFAULT,
-                                H5P_DEFAULT),
+  // No modification times in the object headers: the same data gives the
+  // same bytes, so a recomputed result (`ppipe run --force`) that equals
+  // the stored one is recognised as equal and leaves it alone.
+  Handle creation(checked(H5Pcreate(H5P_DATASET_CREATE), "property list"), H5Pclose);
+  check(H5Pset_obj_track_times(creation.get(), 0), "object times");
+  Handle set(checked(H5Dcreate2(file, path.c_str(), type, space.get(), links.get(),
+                                creation.get(), H5P_DEFAULT),
                      "create " + path),
              H5Dclose);
   check(H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + path);

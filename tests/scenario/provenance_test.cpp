@@ -92,10 +92,10 @@ TEST(Progress, FailuresGoToStderrAndFinishedStagesToStdout) {
   const auto recipe = write_recipe(dir, small_recipe(1, 100, "0.6"));
   const auto run = ppipe({"run", recipe.string(), "-k", "-j", "1"});
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.err.find("FAILED: place scene 1 (mean_um=4, rep 1): physically invalid: "),
+  EXPECT_NE(run.err.find("FAILED: place scene 1 (small.mean_um=4.0, rep 1): physically invalid: "),
             std::string::npos) << run.err;
   EXPECT_EQ(run.out.find("FAILED"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("] sample scene 1 (mean_um=4, rep 1) ("), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("] sample scene 1 (small.mean_um=4.0, rep 1) ("), std::string::npos) << run.out;
 }
 
 }  // namespace

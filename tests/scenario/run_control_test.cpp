@@ -42,7 +42,7 @@ TEST(RunControl, SceneRunsOnlyWhatThatSceneNeeds) {
   const auto dry = ppipe({"run", recipe.string(), "--scene", "2", "--dry-run"});
   ASSERT_EQ(dry.exit_code, 0) << dry.err;
   EXPECT_EQ(dry.out, "scenario: 2 scenes, 2 stages: 1 cached, 1 to run\n"
-                     "would run: place (mean_um=5, rep 1)\n");
+                     "would run: place (small.mean_um=5.0, rep 1)\n");
   EXPECT_EQ(snapshot(store), before);  // the dry run wrote nothing
   const auto ran = ppipe({"run", recipe.string(), "--scene", "2"});
   ASSERT_EQ(ran.exit_code, 0) << ran.err;
@@ -101,8 +101,8 @@ TEST(RunControl, ForceRecomputesTheStageAndWhatFollowsAndKeepsEqualBytes) {
   const auto dry = ppipe({"run", recipe.string(), "--force", "sample", "--scene", "1", "--dry-run"});
   ASSERT_EQ(dry.exit_code, 0) << dry.err;
   EXPECT_EQ(dry.out, "scenario: 2 scenes, 2 stages: 0 cached, 2 to run (2 forced)\n"
-                     "would run: sample (mean_um=4, rep 1) (forced)\n"
-                     "would run: place (mean_um=4, rep 1) (forced)\n");
+                     "would run: sample (small.mean_um=4.0, rep 1) (forced)\n"
+                     "would run: place (small.mean_um=4.0, rep 1) (forced)\n");
 
   EXPECT_EQ(ppipe({"explain", recipe.string(), "--force", "place"}).out,
             "2 to run: 2 forced; 2 cached\n"
@@ -143,9 +143,10 @@ TEST(RunControl, SetOverridesAValueIsCheckedAsTheFileAndIsRecorded) {
   const auto set = ppipe({"run", recipe.string(), "--set", "placement.phi0=0.1"});
   ASSERT_EQ(set.exit_code, 0) << set.err;
   EXPECT_EQ(stages_ran(set.out), 2) << set.out;  // both places; the samples are cached
-  // phi0 of every placement is the one --set gave.
-  EXPECT_EQ(query(store, "SELECT DISTINCT value FROM results WHERE stage = 'place' AND "
-                         "name = 'phi0'"), "value\n0.1\n");
+  // phi0 of every placement is the one --set gave (as placed: within
+  // rounding of the particle volumes over the box).
+  EXPECT_EQ(query(store, "SELECT DISTINCT ROUND(value, 6) AS phi0 FROM results WHERE "
+                         "stage = 'place' AND name = 'phi0'"), "phi0\n0.1\n");
   // The campaign records the run's recipe: the file, the overrides and
   // the effective recipe, which is the file with phi0: 0.1.
   const auto manifest = manifest_of(store)["provenance"];
@@ -153,12 +154,18 @@ TEST(RunControl, SetOverridesAValueIsCheckedAsTheFileAndIsRecorded) {
   EXPECT_EQ(manifest["recipe_overrides"], nlohmann::json::array({"placement.phi0=0.1"}));
   const std::string effective = manifest["effective_recipe"];
   EXPECT_NE(effective.find("phi0: 0.1"), std::string::npos) << effective;
-  // explain with the same --set: nothing to do; without it, the file's
-  // phi0 = 0.05 is a change.
+  // explain with the same --set: nothing to do; with another value, the
+  // change from the campaign's recorded phi0 = 0.1.
   EXPECT_EQ(ppipe({"explain", recipe.string(), "--set", "placement.phi0=0.1"}).out,
             "0 to run; 4 cached\n");
-  const auto plain = ppipe({"explain", recipe.string()});
-  EXPECT_EQ(plain.out.substr(0, plain.out.find('\n')), "2 to run: 2 parameter changed; 2 cached");
+  const auto other_value = ppipe({"explain", recipe.string(), "--set", "placement.phi0=0.2"});
+  EXPECT_EQ(other_value.out.substr(0, other_value.out.find('\n')),
+            "2 to run: 2 parameter changed; 2 cached");
+  EXPECT_NE(other_value.out.find("    placement.phi0: 0.1 -> 0.2\n"), std::string::npos)
+      << other_value.out;
+  // Without --set the file's phi0 = 0.05 is back, and its results are
+  // still in the store: nothing to run either.
+  EXPECT_EQ(ppipe({"explain", recipe.string()}).out, "0 to run; 4 cached\n");
   // The database alone gives it back, and it is a recipe: run from a file
   // of its own (taking the campaign name over) it has nothing to do.
   const auto printed = ppipe({"recipe", "--campaign", "scenario", "--store", store.string()});

@@ -62,8 +62,8 @@ TEST_F(RunTargetsTest, ASceneRunsOnlyItsOwnStagesAndNotTheGroupStage) {
       << selection.left_out[0];
   // All three scenes: the group stage is back.
   targets.scenes = {0, 1, 2};
-  EXPECT_EQ(std::count(select(targets, false).needed.begin(), select(targets, false).needed.end(),
-                       true), 13);
+  const auto all = select(targets, false);
+  EXPECT_EQ(std::count(all.needed.begin(), all.needed.end(), true), 13);
 }
 
 TEST_F(RunTargetsTest, UntilRunsOnlyWhatTheStageNeeds) {
