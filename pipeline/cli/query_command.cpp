@@ -64,9 +64,9 @@ std::string older_schema_note(const std::filesystem::path& store,
   const auto version = connection.scalar_int("PRAGMA user_version");
   if (version >= pipeline::kDatabaseSchemaVersion) return "";
   return fmt::format(
-      "{} has schema version {}, this ppipe writes {} (which adds scene_summary, the swept "
-      "parameters as columns of ensemble_stats and variability, and the renamed results' "
-      "old names in results); the next `ppipe run RECIPE` rebuilds it from the store, or "
+      "{} has schema version {}, this ppipe writes {} (version 2 added scene_summary, the "
+      "swept parameters as columns of ensemble_stats and variability, and the renamed "
+      "results' old names in results; version 3 the campaigns' provenance); the next `ppipe run RECIPE` rebuilds it from the store, or "
       "delete it and run the query again",
       (store / "results.sqlite").string(), version, pipeline::kDatabaseSchemaVersion);
 }

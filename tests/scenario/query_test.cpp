@@ -86,7 +86,7 @@ TEST_F(QueryTest, AnOlderDatabaseIsReadAsItIsWithANoteAndRebuiltByTheNextRun) {
   const auto count = ppipe({"query", "--store", store_, "--csv", "SELECT COUNT(*) AS n FROM scenes"});
   EXPECT_EQ(count.exit_code, 0) << count.err;
   EXPECT_EQ(count.out, "n\n2\n");
-  EXPECT_NE(count.err.find("has schema version 1, this ppipe writes 2"), std::string::npos)
+  EXPECT_NE(count.err.find("has schema version 1, this ppipe writes 3"), std::string::npos)
       << count.err;
   EXPECT_NE(count.err.find("`ppipe run RECIPE` rebuilds it"), std::string::npos) << count.err;
   const auto missing = ppipe({"query", "--store", store_, "SELECT * FROM scene_summary"});
