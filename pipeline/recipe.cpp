@@ -119,13 +119,6 @@ const std::vector<std::string> kTopLevelCoreKeys = {"campaign", "description", "
                                                     "components", "sweep", "outputs",
                                                     "execution"};
 
-const ParamSpec* find_spec(const std::vector<ParamSpec>& specs, const std::string& name) {
-  for (const auto& s : specs) {
-    if (s.name == name) return &s;
-  }
-  return nullptr;
-}
-
 std::vector<std::string> names_of(const std::vector<ParamSpec>& specs) {
   std::vector<std::string> names;
   for (const auto& s : specs) names.push_back(s.name);

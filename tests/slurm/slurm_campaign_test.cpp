@@ -266,7 +266,10 @@ TEST(SlurmCampaign, ACancelFromOutsideAndADownNodeAreRetried) {
   REQUIRE_LOCAL_SLURM();
   TempDir dir;
   const auto recipe = write_recipe(
-      dir, fault_recipe("slurm-faults", 300, 1, "{protocol: fast, checkpoint_interval: 10000}",
+      // 1000 particles: the retried compression must still be running when
+      // the node goes down (at 300 it finished in 3 s on two idle cores).
+      dir, fault_recipe("slurm-faults", 1000, 1,
+                        "{protocol: fast, checkpoint_interval: 10000, mpi_ranks: 1}",
                         "  retries: 3\n"));
   const fs::path store = dir / ".ppipe";
   const pid_t pid = start_process({kPpipe, "run", recipe.string()}, dir / "out", dir / "err");
@@ -283,7 +286,7 @@ TEST(SlurmCampaign, ACancelFromOutsideAndADownNodeAreRetried) {
     second = compress_jobs_running(store, "ppipe-slurm-faults");
     return !second.empty() && second[0] != first[0];
   }, 60s, pid)) << read_text(dir / "out");
-  std::this_thread::sleep_for(2s);
+  std::this_thread::sleep_for(1s);
   char host[256] = "";
   ::gethostname(host, sizeof host - 1);
   const std::string node = std::string(host).substr(0, std::string(host).find('.'));
