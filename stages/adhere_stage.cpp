@@ -101,7 +101,10 @@ AdhereStage::AdhereStage() {
   // smallest pair; a packing with nothing to release took its dt from
   // compress's far smaller overlaps and lost atoms (docs/stability.md). Runs
   // whose release speed already bound the dt are unchanged.
-  spec_.version = 5;
+  // 6: run.h5's time series records the contacts between small and large
+  // particles and each component's particles by contact number at every
+  // check (Figs. 4.4, 4.5, 4.7b); the run itself is unchanged.
+  spec_.version = 6;
   spec_.section = kSection;
   spec_.summary = "JKR adhesion (NVE, fixed cell) until the zero-contact particles have settled";
   spec_.inputs = {"compress"};

@@ -59,7 +59,9 @@ CompressStage::CompressStage() {
   spec_.name = "compress";
   // 3: the time series (and the results) record the rattler-pruned
   // network's isostatic excess at every check (docs/analysis.md).
-  spec_.version = 3;
+  // 4: ... and the contacts between small and large particles and each
+  // component's particles by contact number (stages/lammps/contact_classes.h).
+  spec_.version = 4;
   spec_.section = kSection;
   spec_.summary = "NPH compression with frictionless Hertz contacts until C and PR are small";
   spec_.inputs = {"place"};

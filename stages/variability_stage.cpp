@@ -122,7 +122,9 @@ VariabilityStage::VariabilityStage() {
   spec_.name = "variability";
   // 2: rounding-level spreads count as none; excluded adds lone-replicate N.
   // 3: the binned LMPM's bins follow lmpm.bin_rule and lmpm.bin_diameter.
-  spec_.version = 3;
+  // 4: the model spreads at N beyond the simulated ones (Fig. 4.15), table
+  // variability_extrapolation.
+  spec_.version = 4;
   spec_.section = "variability";
   spec_.summary = "sigma_phi against N: simulations, LMPM and master-curve resamplings, d_n, d*";
   spec_.inputs = {"packing", "master_curve"};
@@ -164,6 +166,21 @@ VariabilityStage::VariabilityStage() {
        .choices = {"mean", "volume_weighted"},
        .doc = "which specific volume of the master curve predicts phi: the bin mean e_i (the "
               "thesis) or sum V_cell / sum V_p"},
+      {.name = "extrapolation_factor",
+       .type = ParamType::Float,
+       .default_value = 10.0,
+       .min = 1.0,
+       .max = 1e4,
+       .doc = "the model spreads are resampled beyond the simulated N, up to this multiple of "
+              "the largest (Fig. 4.15; resampling needs no simulation); 1: none"},
+      {.name = "extrapolation_points",
+       .type = ParamType::Int,
+       .default_value = 3,
+       .min = 0.0,
+       .max = 20.0,
+       .unit = "N values",
+       .doc = "N values beyond the largest simulated one, spread evenly in log N up to "
+              "extrapolation_factor times it (0: none)"},
       {.name = "master_curve_nodes",
        .type = ParamType::Int,
        .default_value = 200,
@@ -202,6 +219,19 @@ VariabilityStage::VariabilityStage() {
         {"realisation", ColumnType::Integer, "", "from 1"},
         {"d_star", ColumnType::Real, "", "d* of this realisation of sigma_lmpm"}},
        "the distribution of d* (Fig. 4.14 right, Figs. C.10-C.12)"},
+      {"variability_extrapolation",
+       {{"point", ColumnType::Text, "", "the blend's swept values (all but N), JSON"},
+        {"n_particles", ColumnType::Integer, "particles", "N beyond the simulated ones"},
+        {"phi_lmpm_mean", ColumnType::Real, "", "mean LMPM phi of the R samples, component means"},
+        {"sigma_lmpm", ColumnType::Real, "", "std of the LMPM phi, component means"},
+        {"sigma_lmpm_bins", ColumnType::Real, "", "std of the LMPM phi, size bins"},
+        {"sigma_mc", ColumnType::Real, "", "std of the master-curve phi over the R samples"},
+        {"sqrt_n_sigma_lmpm", ColumnType::Real, "", "sqrt(N) sigma_lmpm: constant if sigma_lmpm ~ N^-1/2"},
+        {"dn_over_sqrt_n", ColumnType::Real, "", "the fit d_n / sqrt(N) at this N"},
+        {"power_law_sigma", ColumnType::Real, "", "the fit A N^b at this N"},
+        {"dstar_sigma_lmpm", ColumnType::Real, "",
+         "d* sigma_lmpm: the simulations' spread predicted from the LMPM (Sec. 4.2)"}},
+       "the model spreads resampled at N beyond the simulated ones (Fig. 4.15)"},
   };
 }
 
@@ -258,23 +288,26 @@ StageResult VariabilityStage::run(const StageContext& context) const {
       unmixed_volume_from_name(lmpm.at("unmixed_volume").get<std::string>());
   settings.master_curve = &curve;
 
+  // R fresh samples of the blend at N particles, from a stream of N's own.
+  const auto resample = [&](const GroupMember& blend, long long n) {
+    context.report_progress(fmt::format("resampling {} samples of N={}", resamplings, n));
+    physics::SamplingRequest request = sampling_request_from_params(blend.params);
+    request.target_count = static_cast<std::uint64_t>(n);
+    physics::RandomStream stream(derived_seed(context.seed, static_cast<std::uint64_t>(n)));
+    try {
+      return physics::resample_packing_fractions(request, settings, stream);
+    } catch (const std::invalid_argument& e) {
+      throw StageFailure(fmt::format("resampling N = {}: {}", n, e.what()));
+    }
+  };
+
   // Per N: the simulated spread and the resampled model spreads.
   std::vector<double> counts, sigma_sim, sigma_lmpm, sigma_bins, sigma_mc;
   std::vector<std::size_t> replicates;
   std::vector<physics::SampleStatistics> sim_stats;
   std::vector<physics::ResampledPackingFractions> resampled;
   for (const CountPoint* point : points) {
-    context.report_progress(
-        fmt::format("resampling {} samples of N={}", resamplings, point->particles));
-    physics::SamplingRequest request = sampling_request_from_params(point->blend->params);
-    request.target_count = static_cast<std::uint64_t>(point->particles);
-    physics::RandomStream stream(
-        derived_seed(context.seed, static_cast<std::uint64_t>(point->particles)));
-    try {
-      resampled.push_back(physics::resample_packing_fractions(request, settings, stream));
-    } catch (const std::invalid_argument& e) {
-      throw StageFailure(fmt::format("resampling N = {}: {}", point->particles, e.what()));
-    }
+    resampled.push_back(resample(*point->blend, point->particles));
     sim_stats.push_back(physics::sample_statistics(point->phi));
     counts.push_back(static_cast<double>(point->particles));
     replicates.push_back(point->phi.size());
@@ -403,6 +436,34 @@ StageResult VariabilityStage::run(const StageContext& context) const {
                     nullable(has_dstar_bins, dstar_bins.factor * sigma_bins[i])});
   }
 
+  // Fig. 4.15: the model spreads beyond the simulated N (a resampling needs
+  // no simulation), with what the fits and d* predict for the simulations
+  // there. The thesis finds the model spreads roughly ~ N^-1/2.
+  const double extrapolation_factor = section.at("extrapolation_factor").get<double>();
+  const int extrapolation_points = section.at("extrapolation_points").get<int>();
+  std::vector<double> extra_counts;
+  std::vector<physics::ResampledPackingFractions> extra_resampled;
+  for (int k = 1; extrapolation_factor > 1.0 && k <= extrapolation_points; ++k) {
+    const double largest = extra_counts.empty() ? counts.back() : extra_counts.back();
+    const double n = std::round(counts.back() *
+                                std::pow(extrapolation_factor, double(k) / extrapolation_points));
+    if (n <= largest) continue;  // a factor too small for this many points
+    extra_resampled.push_back(resample(*points.back()->blend, static_cast<long long>(n)));
+    extra_counts.push_back(n);
+  }
+  for (std::size_t i = 0; i < extra_counts.size(); ++i) {
+    const physics::ResampledPackingFractions& r = extra_resampled[i];
+    const double n = extra_counts[i];
+    const double spread_lmpm = model_spread(r.lmpm_components);
+    result.add_row("variability_extrapolation",
+                   {point_label, static_cast<long long>(n),
+                    physics::sample_statistics(r.lmpm_components).mean, spread_lmpm,
+                    model_spread(r.lmpm_bins), model_spread(r.master_curve),
+                    std::sqrt(n) * spread_lmpm, dn.factor / std::sqrt(n),
+                    nullable(has_power_law, law.prefactor * std::pow(n, law.exponent)),
+                    nullable(has_dstar, dstar.factor * spread_lmpm)});
+  }
+
   store::Hdf5Writer out(context.output_dir / "variability.h5", context.identity);
   const std::uint64_t p = points.size();
   std::vector<double> lmpm_matrix, bins_matrix, mc_matrix;
@@ -415,6 +476,19 @@ StageResult VariabilityStage::run(const StageContext& context) const {
   out.write("resampled/lmpm_components", lmpm_matrix, {p, resamplings});
   out.write("resampled/lmpm_bins", bins_matrix, {p, resamplings});
   out.write("resampled/master_curve", mc_matrix, {p, resamplings});
+  if (!extra_counts.empty()) {
+    const std::uint64_t e = extra_counts.size();
+    std::vector<double> lmpm_extra, bins_extra, mc_extra;
+    for (const auto& r : extra_resampled) {
+      lmpm_extra.insert(lmpm_extra.end(), r.lmpm_components.begin(), r.lmpm_components.end());
+      bins_extra.insert(bins_extra.end(), r.lmpm_bins.begin(), r.lmpm_bins.end());
+      mc_extra.insert(mc_extra.end(), r.master_curve.begin(), r.master_curve.end());
+    }
+    out.write("extrapolation/n_particles", extra_counts, {e});
+    out.write("extrapolation/lmpm_components", lmpm_extra, {e, resamplings});
+    out.write("extrapolation/lmpm_bins", bins_extra, {e, resamplings});
+    out.write("extrapolation/master_curve", mc_extra, {e, resamplings});
+  }
   if (has_dstar)
     out.write("d_star/components", distribution.factors, {distribution.factors.size()});
   if (has_dstar_bins) {

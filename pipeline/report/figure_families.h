@@ -11,8 +11,11 @@
 namespace ppipe::report {
 
 // run_figures.cpp: the LAMMPS stages' time series and final contacts
-// (run.h5): Figs. 4.2, 4.3 / A.5, 4.5-4.6, A.3-A.4.
+// (run.h5): Figs. 4.2, 4.3 / A.5, 4.6, A.3-A.4.
 std::vector<Figure> run_figures(ReportSource& source, const SceneInfo& scene);
+// adhesion_figures.cpp: the contact classes at every check of adhesion
+// (run.h5): Figs. 4.4, 4.5, 4.7b.
+std::vector<Figure> adhesion_figures(ReportSource& source, const SceneInfo& scene);
 // sample_figures.cpp: the sampled diameters (sample.h5), Fig. 4.1.
 std::vector<Figure> sample_figures(ReportSource& source, const SceneInfo& scene);
 // contact_figures.cpp: coordination matrix and contact numbers, Figs. 4.8, 4.7a.

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "pipeline/report/plot_style.h"
+#include "store/hdf5_artifact.h"
 
 namespace ppipe::report {
 
@@ -116,6 +117,21 @@ double column_min_positive(const Table& table, const std::string& column) {
     if (std::isfinite(v) && v > 0 && !(v >= best)) best = v;
   }
   return best;
+}
+
+std::string run_artifact_text(ReportSource& source, std::int64_t scene, const std::string& stage,
+                              const std::string& datasets) {
+  return fmt::format("objects/{0:.2}/{0}/run.h5 ({1}; the object of stage {2}: SELECT key FROM "
+                     "scene_stages WHERE scene_id = {3} AND stage = '{2}')",
+                     source.object_key(scene, stage), datasets, stage, scene);
+}
+
+Table run_time_series(const std::filesystem::path& run_file,
+                      const std::vector<std::string>& columns) {
+  const store::Hdf5Reader reader(run_file);
+  std::vector<std::vector<double>> values;
+  for (const auto& c : columns) values.push_back(reader.read_doubles("timeseries/" + c));
+  return numeric_table(columns, values);
 }
 
 }  // namespace ppipe::report

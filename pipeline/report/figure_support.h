@@ -3,6 +3,7 @@
 // series per component.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,15 @@ std::string log_tics(double low, double high);
 // little beyond them and a tic at each distinct value, "set xrange [..]\n
 // set xtics (200, 500, 1000)\n".
 std::string swept_log_axis(const Table& table, const std::string& column);
+
+// Where a figure from a LAMMPS stage's run.h5 takes its numbers:
+// "objects/ab/abcd.../run.h5 (DATASETS; the object of stage STAGE: SELECT
+// key FROM scene_stages WHERE ...)".
+std::string run_artifact_text(ReportSource& source, std::int64_t scene, const std::string& stage,
+                              const std::string& datasets);
+// Columns of run.h5's time series (timeseries/<column>) as a table.
+Table run_time_series(const std::filesystem::path& run_file,
+                      const std::vector<std::string>& columns);
 
 // Numeric value of a cell (NaN for NULL or text).
 double number(const pipeline::SqlValue& value);

@@ -57,6 +57,7 @@ std::vector<Figure> report_figures(ReportSource& source, const std::vector<std::
     const std::size_t first = figures.size();
     add(sample_figures(source, *scene));
     add(run_figures(source, *scene));
+    add(adhesion_figures(source, *scene));
     add(contact_figures(source, *scene));
     add(structure_figures(source, *scene));
     for (std::size_t i = first; i < figures.size(); ++i) figures[i].scene_id = scene->id;

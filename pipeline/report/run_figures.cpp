@@ -20,16 +20,11 @@ constexpr const char* kRunFile = "run.h5";
 
 std::string artifact_text(ReportSource& source, std::int64_t scene, const std::string& stage,
                           const std::string& datasets) {
-  return fmt::format("objects/{0:.2}/{0}/run.h5 ({1}; the object of stage {2}: SELECT key FROM "
-                     "scene_stages WHERE scene_id = {3} AND stage = '{2}')",
-                     source.object_key(scene, stage), datasets, stage, scene);
+  return run_artifact_text(source, scene, stage, datasets);
 }
 
 Table time_series(const fs::path& file, const std::vector<std::string>& columns) {
-  const store::Hdf5Reader reader(file);
-  std::vector<std::vector<double>> values;
-  for (const auto& c : columns) values.push_back(reader.read_doubles("timeseries/" + c));
-  return numeric_table(columns, values);
+  return run_time_series(file, columns);
 }
 
 // Fig. 4.2: phi, Z and Z_nr against step, Z = 6 marked.
@@ -109,20 +104,20 @@ Figure compression_exit_criteria(ReportSource& source, const SceneInfo& scene, c
   return f;
 }
 
-// Figs. 4.5 and 4.6 (partly): Z and the shares of particles without contact
-// and with fewer than 4 contacts during adhesion, log step scale.
+// Fig. 4.6: Z and the shares of particles without contact, with fewer than
+// 4 contacts (the rattlers) and with at least 4 during adhesion, log step
+// scale (every contact number: adhesion_figures.cpp, Fig. 4.5).
 Figure adhesion_development(ReportSource& source, const SceneInfo& scene, const fs::path& run) {
   Figure f;
   f.name = fmt::format("scene-{}-adhesion-contacts", scene.id);
   f.group = scene_group(scene);
   f.title = "Contacts during adhesion";
-  f.thesis_figures = "Figs. 4.5 and 4.6";
+  f.thesis_figures = "Fig. 4.6";
   f.description =
       "During the adhesion stage: the mean coordination number Z (left) and, as shares of all "
       "particles (right), those without a contact (N_{Z=0}/N), the rattlers with fewer than 4 "
       "contacts (N_{Z<4}/N) and the non-rattlers (N_{Z>=4}/N), from the state the compression "
-      "left (step 0) on; step + 1 on a log scale, so that step 0 is drawn. The run records "
-      "these shares, not every contact-number class of Fig. 4.5.";
+      "left (step 0) on; step + 1 on a log scale, so that step 0 is drawn.";
   f.shows = scene_shows(scene);
   f.artifact_source = artifact_text(source, scene.id, "adhere",
                                     "timeseries/step, mean_coordination, zero_contact_fraction, "
@@ -288,7 +283,7 @@ std::vector<Figure> run_figures(ReportSource& source, const SceneInfo& scene) {
     figures.push_back(adhesion_development(source, scene, *adhere));
   } else {
     figures.push_back(not_computed(fmt::format("scene-{}-adhesion-contacts", scene.id), group,
-                                   "Contacts during adhesion", "Figs. 4.5 and 4.6", "adhere"));
+                                   "Contacts during adhesion", "Fig. 4.6", "adhere"));
   }
   if (adhere || compress) {
     figures.push_back(relative_overlaps(source, scene, adhere ? "adhere" : "compress",

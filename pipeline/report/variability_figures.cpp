@@ -181,10 +181,12 @@ double scalar(const std::map<std::string, double>& values, const std::string& na
   return it == values.end() ? NAN : it->second;
 }
 
-// Fig. 4.15: the spreads beyond the simulated N. The stage stores the
-// model spreads (sigma_lmpm, sigma_mc) at the simulated N only, so what is
-// carried beyond them is the fits the stage stored: d_n / sqrt(N) with the
-// interval of d_n, and A N^b; the fitted exponents of the model spreads
+// Fig. 4.15: the spreads beyond the simulated N. The model spreads
+// (sigma_lmpm, sigma_mc) continue past the simulated N where the stage
+// resampled them (table variability_extrapolation, since variability
+// version 4), with d* sigma_lmpm, the simulations' spread they predict;
+// the fits the stage stored are carried beyond too: d_n / sqrt(N) with the
+// interval of d_n, and A N^b. The fitted exponents of the model spreads
 // say how close to N^{-1/2} they fall. Where d_n / sqrt(N) reaches the
 // target spread, n_for_target_sigma, is marked.
 Figure sigma_extrapolation(ReportSource& source) {
@@ -193,13 +195,31 @@ Figure sigma_extrapolation(ReportSource& source) {
   f.group = "Campaign " + source.campaign();
   f.title = "Spread of the packing fraction beyond the simulated N";
   f.thesis_figures = "Fig. 4.15";
+  // The simulated N (simulated = 1) and those the models were resampled at
+  // beyond them (simulated = 0, no simulated spread).
   f.sql = fmt::format(
-      "SELECT point, dense_rank() OVER (ORDER BY point) AS blend, n_particles, replicates, "
-      "sigma_sim, sigma_sim_ci_low, sigma_sim_ci_high, sigma_lmpm, sigma_lmpm_bins, sigma_mc "
-      "FROM variability WHERE campaign_id = {} ORDER BY point, n_particles",
+      "SELECT point, dense_rank() OVER (ORDER BY point) AS blend, n_particles, simulated, "
+      "replicates, sigma_sim, sigma_sim_ci_low, sigma_sim_ci_high, sigma_lmpm, sigma_lmpm_bins, "
+      "sigma_mc, dstar_sigma_lmpm FROM ("
+      "SELECT point, n_particles, 1 AS simulated, replicates, sigma_sim, sigma_sim_ci_low, "
+      "sigma_sim_ci_high, sigma_lmpm, sigma_lmpm_bins, sigma_mc, dstar_sigma_lmpm FROM variability "
+      "WHERE campaign_id = {0} UNION ALL "
+      "SELECT point, n_particles, 0, NULL, NULL, NULL, NULL, sigma_lmpm, sigma_lmpm_bins, sigma_mc, "
+      "dstar_sigma_lmpm FROM variability_extrapolation WHERE campaign_id = {0}) "
+      "ORDER BY point, n_particles",
       source.campaign_id());
   f.data = source.query(f.sql);
   if (f.data.rows.empty()) return not_computed(f.name, f.group, f.title, f.thesis_figures, "variability");
+  // The largest simulated N, and the largest the models were resampled at.
+  double n_max = 0.0, n_resampled = 0.0;
+  {
+    const int n_column = column_index(f.data, "n_particles");
+    const int simulated_column = column_index(f.data, "simulated");
+    for (const auto& row : f.data.rows) {
+      double& largest = number(row[simulated_column]) > 0 ? n_max : n_resampled;
+      largest = std::max(largest, number(row[n_column]));
+    }
+  }
   f.reference_sql = fmt::format(
       "SELECT v.point, dense_rank() OVER (ORDER BY v.point) AS blend, r.name, r.value FROM results r "
       "JOIN (SELECT DISTINCT scene_id, point FROM variability WHERE campaign_id = {}) v USING (scene_id) "
@@ -210,11 +230,11 @@ Figure sigma_extrapolation(ReportSource& source) {
       source.campaign_id());
   const auto fits = fit_scalars(source, f.reference_sql);
   const double blends = column_max(f.data, "blend");
-  const double n_max = column_max(f.data, "n_particles");
   const double n_min = column_min_positive(f.data, "n_particles");
-  // Far enough to show the trend over two decades and to reach the target
-  // spread's N, but not so far that the simulated points shrink to a corner.
-  double n_far = 100 * n_max;
+  // Far enough to show the trend over two decades, every resampled N, and
+  // the target spread's N, but not so far that the simulated points shrink
+  // to a corner.
+  double n_far = std::max(100 * n_max, 1.5 * n_resampled);
   for (const auto& [blend, values] : fits) {
     const double target_n = scalar(values, "n_for_target_sigma");
     if (std::isfinite(target_n) && target_n * 2 > n_far) n_far = std::min(target_n * 2, 1e4 * n_max);
@@ -223,13 +243,14 @@ Figure sigma_extrapolation(ReportSource& source) {
                         "replicates); the fits' scalars from results (the reference SQL)",
                         static_cast<int>(blends), source.campaign());
   f.description = fmt::format(
-      "Points: the spreads at the simulated N (sigma_sim with its 95 % chi-square interval, the LMPM's "
-      "and the master curve's over resampled blends; the legend gives the exponent b of a power law "
-      "fitted to each, -1/2 for sigma ~ N^{{-1/2}}). Lines, carried to N = {:.0f}: the fits of sigma_sim, "
+      "Points: the spreads at the simulated N (sigma_sim with its 95 % chi-square interval), and the "
+      "LMPM's and the master curve's over resampled blends at the simulated N and beyond them, to "
+      "N = {:.0f} (a resampling needs no simulation; the legend gives the exponent b of a power law "
+      "fitted to each at the simulated N, -1/2 for sigma ~ N^{{-1/2}}); crosses: d* sigma_LMPM, the "
+      "simulations' spread the LMPM predicts. Lines, carried to N = {:.0f}: the fits of sigma_sim, "
       "d_n / sqrt(N) with the band of d_n's 95 % interval, and A N^b; the dotted lines mark the "
-      "target spread and the N at which d_n / sqrt(N) reaches it (n_for_target_sigma). The model "
-      "spreads are stored at the simulated N only: beyond them only the fits are drawn.",
-      n_far);
+      "target spread and the N at which d_n / sqrt(N) reaches it (n_for_target_sigma).",
+      std::max(n_max, n_resampled), n_far);
   f.width_px = 1000;
   f.height_px = 620;
   const auto exponent = [](const std::map<std::string, double>& values, const std::string& name) {
@@ -248,12 +269,14 @@ Figure sigma_extrapolation(ReportSource& source) {
         "{0}DATA using {1}:({2} ? {3} : NaN):({2} ? {4} : NaN):({2} ? {5} : NaN) with yerrorbars ls 107 title {6}, \\\n"
         "  DATA using {1}:({2} ? {7} : NaN) with points ls 108 title {8}, \\\n"
         "  DATA using {1}:({2} ? {9} : NaN) with points ls 109 title {10}, \\\n"
-        "  DATA using {1}:({2} ? {11} : NaN) with points ls 110 title {12}",
+        "  DATA using {1}:({2} ? {11} : NaN) with points ls 110 title {12}, \\\n"
+        "  DATA using {1}:({2} ? {13} : NaN) with points lc rgb '#000000' pt 2 ps 1.0 title {14}",
         sep, col("n_particles"), only, col("sigma_sim"), col("sigma_sim_ci_low"),
         col("sigma_sim_ci_high"), gp_string("simulations, 95 % interval" + exponent(values, "exponent") + suffix),
         col("sigma_lmpm"), gp_string("LMPM, component means" + exponent(values, "exponent_lmpm") + suffix),
         col("sigma_lmpm_bins"), gp_string("LMPM, size bins" + exponent(values, "exponent_lmpm_bins") + suffix),
-        col("sigma_mc"), gp_string("master curve" + exponent(values, "exponent_mc") + suffix));
+        col("sigma_mc"), gp_string("master curve" + exponent(values, "exponent_mc") + suffix),
+        col("dstar_sigma_lmpm"), gp_string("d* σ_{LMPM}" + suffix));
     const double d_n = scalar(values, "d_n");
     const double d_low = scalar(values, "d_n_ci_low");
     const double d_high = scalar(values, "d_n_ci_high");

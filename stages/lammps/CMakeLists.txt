@@ -12,6 +12,7 @@
 set(PPIPE_LAMMPS_RUNNER_SOURCES
   checkpoint_files.cpp
   child_process.cpp
+  contact_classes.cpp
   contact_force_model.cpp
   driver_control.cpp
   driver_outcome.cpp

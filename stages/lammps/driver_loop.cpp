@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "stages/lammps/checkpoint_files.h"
+#include "stages/lammps/contact_classes.h"
 #include "stages/lammps/driver_control.h"
 #include "stages/lammps/driver_outcome.h"
 #include "stages/lammps/lammps_input.h"
@@ -101,8 +102,16 @@ class DriverRun {
   std::int64_t initial_atoms_ = 0;
   double total_mass_ = 0.0;
   double initial_volume_ = 0.0;  // of the stage's start state
+  ParticleClasses classes_;      // size class and component of each atom
   std::int64_t steps_this_attempt_ = 0;
+  // Where this attempt's wall time goes: LAMMPS's own runs, the driver's
+  // checks (gathering the atoms, the contact analysis, the criteria, the
+  // progress line) and its checkpoints (write, commit, read back). The rest
+  // is the start (the data file, the first analysis).
   double loop_seconds_ = 0.0;
+  double check_seconds_ = 0.0;
+  double checkpoint_seconds_ = 0.0;
+  std::optional<Clock::time_point> check_started_;  // a check in progress
   Clock::time_point started_ = Clock::now();
   std::optional<LammpsSnapshot> last_snapshot_;
 };
@@ -185,6 +194,8 @@ void DriverRun::continue_from_own_checkpoint() {
   resume(*written);
   state_.wall_seconds_before = spent.wall_seconds_before;
   state_.loop_seconds_before = spent.loop_seconds_before;
+  state_.check_seconds_before = spent.check_seconds_before;
+  state_.checkpoint_seconds_before = spent.checkpoint_seconds_before;
   state_.steps_run_before = spent.steps_run_before;
   state_.attempts_before = spent.attempts_before;
   state_.resumed_from_step = spent.resumed_from_step;
@@ -230,7 +241,12 @@ bool DriverRun::watched_process_gone() const {
 }
 
 TimeSeriesRow DriverRun::record(const LammpsSnapshot& s, const PackingAnalysis& a) {
-  const TimeSeriesRow row = time_series_row(state_, a, s.pressure, box_matrix(s.cell));
+  TimeSeriesRow row = time_series_row(state_, a, s.pressure, box_matrix(s.cell));
+  ContactClassCounts counts = count_contact_classes(classes_, a);
+  row.contacts_small_small = counts.small_small;
+  row.contacts_small_large = counts.small_large;
+  row.contacts_large_large = counts.large_large;
+  row.contact_numbers = std::move(counts.contact_numbers);
   state_.rows.push_back(row);
   return row;
 }
@@ -279,6 +295,8 @@ void DriverRun::write_checkpoint() {
   DriverState saved = state_;
   saved.wall_seconds_before += seconds_since(started_);
   saved.loop_seconds_before += loop_seconds_;
+  saved.check_seconds_before += check_seconds_;
+  saved.checkpoint_seconds_before += checkpoint_seconds_;
   saved.steps_run_before += steps_this_attempt_;
   saved.attempts_before += 1;
   saved.resumed_from_step = -1;  // the attempt that reads it decides
@@ -288,12 +306,17 @@ void DriverRun::write_checkpoint() {
 json DriverRun::summary(const TimeSeriesRow* row, const PackingAnalysis* a) const {
   const double wall = state_.wall_seconds_before + seconds_since(started_);
   const double loop = state_.loop_seconds_before + loop_seconds_;
+  const double check = state_.check_seconds_before + check_seconds_ +
+                       (check_started_ ? seconds_since(*check_started_) : 0.0);
+  const double checkpoint = state_.checkpoint_seconds_before + checkpoint_seconds_;
   const double steps_run = static_cast<double>(state_.steps_run_before + steps_this_attempt_);
   json s = {{"steps", state_.step},
             {"time", state_.time},
             {"timestep", state_.timestep},
             {"wall_seconds", wall},
             {"loop_seconds", loop},
+            {"check_seconds", check},
+            {"checkpoint_seconds", checkpoint},
             {"attempt_wall_seconds", seconds_since(started_)},
             {"steps_run", steps_run},
             {"atom_steps_per_second",
@@ -363,6 +386,8 @@ int DriverRun::run() {
     const LammpsSnapshot start = gather_snapshot(handle_, false);
     for (double d : start.atoms.diameters) total_mass_ += physics::sphere_mass(d, 1.0);
     initial_volume_ = start.cell.volume();
+    classes_ = particle_classes(start.atoms.diameters, gather_types(handle_),
+                                atom_type_count(handle_));
   }
   if (checkpoint && !state_.rows.empty()) {
     const auto& h = state_.rows.front().box_h;
@@ -395,6 +420,7 @@ int DriverRun::run() {
                     nullptr);
     }
     const std::int64_t done = run_steps(chunk);
+    check_started_ = Clock::now();
     if (control_.watch_pid > 0 && watched_process_gone()) {
       say(fmt::format("process {} is gone; stopping", control_.watch_pid));
       return kDriverOrphaned;
@@ -453,7 +479,10 @@ int DriverRun::run() {
                     &row, &analysis);
     }
     if (timestep_update_due(control_.timestep, state_.step)) set_timestep(analysis);
+    check_seconds_ += seconds_since(*check_started_);
+    check_started_.reset();
     if (control_.checkpoint_interval > 0 && state_.step % control_.checkpoint_interval == 0) {
+      const auto checkpoint_started = Clock::now();
       write_checkpoint();
       // Same key, same bytes: LAMMPS's restart files do not hold all of a
       // run's state (the neighbour lists and their last build, the atoms'
@@ -463,6 +492,7 @@ int DriverRun::run() {
       // resumed at step 40 000). Every run therefore passes through its
       // own checkpoint, and a resume is then the same path as no resume.
       continue_from_own_checkpoint();
+      checkpoint_seconds_ += seconds_since(checkpoint_started);
     }
   }
 }

@@ -26,7 +26,10 @@ const std::vector<std::string>& time_series_columns() {
                                                    "max_relative_overlap",
                                                    "contacts",
                                                    "bonded_pairs",
-                                                   "isostatic_excess"};
+                                                   "isostatic_excess",
+                                                   "contacts_small_small",
+                                                   "contacts_small_large",
+                                                   "contacts_large_large"};
   return columns;
 }
 
@@ -48,7 +51,10 @@ std::vector<double> time_series_values(const TimeSeriesRow& r) {
           r.max_relative_overlap,
           r.contacts,
           r.bonded_pairs,
-          r.isostatic_excess};
+          r.isostatic_excess,
+          r.contacts_small_small,
+          r.contacts_small_large,
+          r.contacts_large_large};
 }
 
 namespace {
@@ -73,7 +79,7 @@ double number_from(const json& j) {
 json to_json(const TimeSeriesRow& row) {
   json values = json::array();
   for (double v : time_series_values(row)) values.push_back(number(v));
-  return {{"values", values}, {"box_h", row.box_h}};
+  return {{"values", values}, {"box_h", row.box_h}, {"contact_numbers", row.contact_numbers}};
 }
 
 TimeSeriesRow time_series_row_from_json(const json& j) {
@@ -88,10 +94,12 @@ TimeSeriesRow time_series_row_from_json(const json& j) {
        {&r.time, &r.timestep, &r.packing_fraction, &r.mean_coordination, &r.nonrattler_coordination,
         &r.rattler_fraction, &r.zero_contact_fraction, &r.cundall, &r.pressure_ratio, &r.pressure,
         &r.virial_pressure, &r.kinetic_energy, &r.max_speed, &r.max_relative_overlap, &r.contacts,
-        &r.bonded_pairs, &r.isostatic_excess}) {
+        &r.bonded_pairs, &r.isostatic_excess, &r.contacts_small_small, &r.contacts_small_large,
+        &r.contacts_large_large}) {
     *field = number_from(v[k++]);
   }
   r.box_h = j.at("box_h").get<std::array<double, 9>>();
+  r.contact_numbers = j.at("contact_numbers").get<std::vector<std::int32_t>>();
   return r;
 }
 
@@ -110,6 +118,8 @@ json to_json(const DriverState& s) {
           {"previous_mean_coordination", s.previous_mean_coordination},
           {"wall_seconds_before", s.wall_seconds_before},
           {"loop_seconds_before", s.loop_seconds_before},
+          {"check_seconds_before", s.check_seconds_before},
+          {"checkpoint_seconds_before", s.checkpoint_seconds_before},
           {"steps_run_before", s.steps_run_before},
           {"attempts_before", s.attempts_before},
           {"resumed_from_step", s.resumed_from_step},
@@ -131,6 +141,9 @@ DriverState driver_state_from_json(const json& j) {
   s.previous_mean_coordination = j.at("previous_mean_coordination").get<double>();
   s.wall_seconds_before = j.at("wall_seconds_before").get<double>();
   s.loop_seconds_before = j.at("loop_seconds_before").get<double>();
+  // Absent from the checkpoints of drivers before the timing breakdown.
+  s.check_seconds_before = j.value("check_seconds_before", 0.0);
+  s.checkpoint_seconds_before = j.value("checkpoint_seconds_before", 0.0);
   s.steps_run_before = j.at("steps_run_before").get<std::int64_t>();
   s.attempts_before = j.at("attempts_before").get<int>();
   s.resumed_from_step = j.at("resumed_from_step").get<std::int64_t>();

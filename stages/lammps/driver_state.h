@@ -37,7 +37,14 @@ struct TimeSeriesRow {
   // PackingAnalysis::isostatic_excess: whether the packing at this check
   // is rigid (>= 0) rather than near Z_nr = 6 (docs/analysis.md).
   double isostatic_excess = 0.0;
+  // Contacts between small and large particles (contact_classes.h, Fig. 4.4).
+  double contacts_small_small = 0.0;
+  double contacts_small_large = 0.0;
+  double contacts_large_large = 0.0;
   std::array<double, 9> box_h{};  // row-major, Eq. 2.16
+  // components x kContactNumberBins particles by contact number
+  // (contact_classes.h; Figs. 4.5, 4.7b), row-major.
+  std::vector<std::int32_t> contact_numbers;
 };
 
 // The columns of the time series in run.h5, in this order (all but box_h).
@@ -58,6 +65,8 @@ struct DriverState {
   double previous_mean_coordination = 0.0;
   double wall_seconds_before = 0.0;   // spent by earlier attempts
   double loop_seconds_before = 0.0;   // of which in LAMMPS runs
+  double check_seconds_before = 0.0;  // ... in the driver's checks
+  double checkpoint_seconds_before = 0.0;  // ... writing and reading checkpoints
   std::int64_t steps_run_before = 0;  // steps computed by earlier attempts
   int attempts_before = 0;
   std::int64_t resumed_from_step = -1;  // -1: this attempt started fresh

@@ -112,6 +112,12 @@ std::int64_t current_step(void* handle) {
       *static_cast<LAMMPS_NS::bigint*>(lammps_extract_global(handle, "ntimestep")));
 }
 
+std::vector<int> gather_types(void* handle) {
+  return gather<int>(handle, "type", 0, 1, static_cast<std::size_t>(lammps_get_natoms(handle)));
+}
+
+int atom_type_count(void* handle) { return lammps_extract_setting(handle, "ntypes"); }
+
 std::array<double, 9> box_matrix(const geometry::PeriodicCell& cell) {
   const auto& s = cell.shape();
   return {s.lx, s.xy, s.xz, 0.0, s.ly, s.yz, 0.0, 0.0, s.lz};

@@ -30,6 +30,11 @@ LammpsSnapshot gather_snapshot(void* handle, bool with_pressure = true);
 // LAMMPS's current step number.
 std::int64_t current_step(void* handle);
 
+// Every atom's type (1 .. ntypes, the components in recipe order), in atom
+// ID order, and ntypes; collective, like gather_snapshot.
+std::vector<int> gather_types(void* handle);
+int atom_type_count(void* handle);
+
 // The box as the row-major H of Eq. 2.16.
 std::array<double, 9> box_matrix(const geometry::PeriodicCell& cell);
 

@@ -41,6 +41,9 @@ void add_run_results(const json& s, const std::string& stage, stages::StageResul
   result.add("final_timestep", s.at("timestep").get<double>(), "lj time");
   result.add("wall_seconds", s.at("wall_seconds").get<double>(), "s");
   result.add("lammps_seconds", s.at("loop_seconds").get<double>(), "s");
+  // The driver's own share of wall_seconds (docs/performance.md, "Scale").
+  result.add("driver_check_seconds", s.value("check_seconds", 0.0), "s");
+  result.add("driver_checkpoint_seconds", s.value("checkpoint_seconds", 0.0), "s");
   result.add("atom_steps_per_second", s.at("atom_steps_per_second").get<double>(), "1/s");
   result.add("mpi_ranks", s.at("mpi_ranks").get<double>(), "ranks");
   result.add("attempts", s.at("attempts").get<double>());

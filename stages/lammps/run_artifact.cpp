@@ -1,5 +1,7 @@
 #include "stages/lammps/run_artifact.h"
 
+#include "stages/lammps/contact_classes.h"
+
 #include <stdexcept>
 
 namespace ppipe::lammps {
@@ -97,6 +99,18 @@ void write_run_file(const std::filesystem::path& file, const store::ArtifactIden
     out.write("timeseries/" + columns[c], series[c], {t});
   }
   out.write("timeseries/box_H", boxes, {t, 3, 3});
+  const std::uint64_t per_row = rows.empty() ? 0 : rows.front().contact_numbers.size();
+  std::vector<std::int32_t> contact_numbers;
+  contact_numbers.reserve(t * per_row);
+  for (const auto& row : rows) {
+    if (row.contact_numbers.size() != per_row || per_row % kContactNumberBins != 0) {
+      throw std::runtime_error("run.h5: the rows' contact-number counts differ in size");
+    }
+    contact_numbers.insert(contact_numbers.end(), row.contact_numbers.begin(),
+                           row.contact_numbers.end());
+  }
+  out.write("timeseries/contact_numbers", contact_numbers,
+            {t, per_row / kContactNumberBins, static_cast<std::uint64_t>(kContactNumberBins)});
   out.close();
 }
 

@@ -22,6 +22,9 @@
 //   bonded/normal_force            (B)    float64 (tensile: < 0)
 //   timeseries/<column>            (T)    float64, columns of driver_state.h
 //   timeseries/box_H               (T, 3, 3) float64
+//   timeseries/contact_numbers     (T, C, 32) int32: particles of component c
+//                                  with z contacts at each check, the last
+//                                  bin z >= 31 (contact_classes.h)
 //   attributes: phase, steps
 #pragma once
 

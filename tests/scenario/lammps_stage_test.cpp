@@ -116,6 +116,16 @@ TEST(LammpsStages, CompressThenAdhereEndToEnd) {
   EXPECT_NEAR(result(store, 1, "compress", "atom_steps_per_second") / (200 * steps / loop_seconds),
               1.0, 1e-3);
   EXPECT_EQ(result(store, 1, "compress", "resumed"), 0.0);
+  // The wall time's breakdown: LAMMPS's runs, the driver's checks (one per
+  // check_interval, each gathers and analyses the atoms) and its
+  // checkpoints are disjoint parts of the attempt, so they add up to no
+  // more than it; a run with checks and checkpoints spends time in both.
+  const double check_seconds = result(store, 1, "compress", "driver_check_seconds");
+  const double checkpoint_seconds = result(store, 1, "compress", "driver_checkpoint_seconds");
+  EXPECT_GT(check_seconds, 0.0);
+  EXPECT_GT(checkpoint_seconds, 0.0);
+  EXPECT_LE(loop_seconds + check_seconds + checkpoint_seconds,
+            result(store, 1, "compress", "wall_seconds"));
   EXPECT_LT(result(store, 1, "adhere", "zero_contact_fraction"), 0.01);
   // The adhere stage releases exactly the particles that the compression
   // left without a contact: 200 times its zero-contact fraction.

@@ -4,6 +4,7 @@
 // labels and legend; the numbers beside each figure are what a direct
 // query (or a direct read of the stored file) gives; missing data are
 // "not computed"; and nothing in the store changes.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,6 +40,9 @@ const std::map<std::string, std::vector<std::string>> kFigures = {
     {"scene-1-compression-phi-z", {"packing fraction", "coordination number", "Z = 6 (isostatic)", "step"}},
     {"scene-1-compression-exit-criteria", {"Cundall parameter C", "pressure ratio PR", "C tolerance 0.01", "PR tolerance 0.001", "criterion value"}},
     {"scene-1-adhesion-contacts", {"mean coordination number Z", "share of particles", "N"}},
+    {"scene-1-adhesion-size-classes", {"contacts", "S-S", "S-L", "L-L", "contacts / largest during adhesion", "step + 1"}},
+    {"scene-1-adhesion-contact-number-shares", {"share of particles", "z = 0", "z = 7", "z ≥ 8", "step + 1"}},
+    {"scene-1-adhesion-contact-numbers-0", {"contact number z", "share of API's particles", "step 0"}},
     {"scene-1-relative-overlaps", {"relative overlap", "share of contacts", "largest:"}},
     {"scene-1-relative-overlap-radius", {"particle radius r", "largest relative overlap", "API", "filler"}},
     {"scene-1-coordination-matrix", {"particles of component i", "contacts with particles of component j", "API", "filler"}},
@@ -227,10 +231,20 @@ TEST_F(ReportTest, GroupUniformityCsvIsTheReplicatesMean) {
 // beyond them are the stored fits, d_n / sqrt(N) and A N^b, and the marked
 // N of the target spread is (d_n / target)^2.
 TEST_F(ReportTest, ExtrapolationDrawsTheStoredFits) {
+  // The simulated N, then the N the models were resampled at beyond them
+  // (default: 3 points up to 10 times the largest, N = 45: 97, 209, 450).
   EXPECT_EQ(csv("campaign-sigma-phi-extrapolation"),
-            query_csv(store(), "SELECT point, 1 AS blend, n_particles, replicates, sigma_sim, "
-                               "sigma_sim_ci_low, sigma_sim_ci_high, sigma_lmpm, sigma_lmpm_bins, sigma_mc "
-                               "FROM variability ORDER BY n_particles"));
+            query_csv(store(), "SELECT point, 1 AS blend, n_particles, 1 AS simulated, replicates, "
+                               "sigma_sim, sigma_sim_ci_low, sigma_sim_ci_high, sigma_lmpm, "
+                               "sigma_lmpm_bins, sigma_mc, dstar_sigma_lmpm FROM variability "
+                               "UNION ALL SELECT point, 1, n_particles, 0, NULL, NULL, NULL, NULL, "
+                               "sigma_lmpm, sigma_lmpm_bins, sigma_mc, dstar_sigma_lmpm "
+                               "FROM variability_extrapolation ORDER BY n_particles"));
+  const auto resampled = csv_numbers(query_csv(
+      store(), "SELECT n_particles, sigma_lmpm FROM variability_extrapolation ORDER BY n_particles"));
+  ASSERT_EQ(resampled.size(), 3u);
+  EXPECT_EQ(resampled[0][0], 97);
+  EXPECT_EQ(resampled[2][0], 450);
   const auto fits = csv_numbers(query_csv(
       store(), "SELECT MAX(CASE name WHEN 'd_n' THEN value END), MAX(CASE name WHEN 'prefactor' THEN value END), "
                "MAX(CASE name WHEN 'exponent' THEN value END), MAX(CASE name WHEN 'target_sigma_phi' THEN value END), "
@@ -302,6 +316,62 @@ TEST_F(ReportTest, DiameterHistogramCountsEveryParticleOfItsComponent) {
   EXPECT_EQ(n, "component,value\n0," + std::to_string(static_cast<int>(counted[0])) + "\n1," +
                    std::to_string(static_cast<int>(counted[1])) + "\n");
   for (const auto& [component, integral] : density_integral) EXPECT_NEAR(integral, 1.0, 1e-9);
+}
+
+// Figs. 4.4, 4.5, 4.7b: the CSVs are the per-check counts of adhere's
+// run.h5, and the last check agrees with what stage coordination counts of
+// the final packing on its own (size_class_contacts, contact_number_distribution).
+TEST_F(ReportTest, AdhesionContactClassesAreTheRunsCountsAndEndAtTheCoordinationTables) {
+  const store::Hdf5Reader run(object_file(store(), 1, "adhere", "run.h5"));
+  const auto steps = run.read_doubles("timeseries/step");
+  const auto small_large = run.read_doubles("timeseries/contacts_small_large");
+  const auto classes = csv_numbers(csv("scene-1-adhesion-size-classes"));
+  ASSERT_EQ(classes.size(), steps.size());
+  double largest = 0;
+  for (double v : small_large) largest = std::max(largest, v);
+  for (std::size_t t = 0; t < steps.size(); ++t) {
+    EXPECT_EQ(classes[t][0], steps[t]);
+    EXPECT_EQ(classes[t][2], small_large[t]);
+    EXPECT_NEAR(classes[t][5], small_large[t] / largest, 1e-12);
+  }
+  // The final state, counted by stage coordination from particles.h5 and
+  // stage packing's contact list (split at its default 95th percentile).
+  const auto final_classes = csv_numbers(query_csv(
+      store(), "SELECT contacts FROM size_class_contacts WHERE scene_id = 1 AND class_i <= class_j "
+               "ORDER BY class_i = 'large', class_j = 'large'"));
+  ASSERT_EQ(final_classes.size(), 3u);  // small-small, small-large, large-large
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(classes.back()[1 + k], final_classes[k][0]) << k;
+
+  // Fig. 4.5: shares of all particles; every row sums to 1, and the last
+  // row's z = 0 share is the coordination stage's zero-contact count over N.
+  const auto shares = csv_numbers(csv("scene-1-adhesion-contact-number-shares"));
+  ASSERT_EQ(shares.size(), steps.size());
+  for (const auto& row : shares) {
+    double sum = 0;
+    for (std::size_t k = 1; k < row.size(); ++k) sum += row[k];
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+  }
+  const auto zero = csv_numbers(query_csv(
+      store(), "SELECT SUM(CASE WHEN contacts = 0 THEN particles ELSE 0 END) * 1.0 / SUM(particles) "
+               "FROM contact_number_distribution WHERE scene_id = 1"));
+  ASSERT_EQ(zero.size(), 1u);
+  EXPECT_NEAR(shares.back()[1], zero[0][0], 1e-12);
+
+  // Fig. 4.7b: the first component's distribution; the last check drawn is
+  // the end of the run, and equals the coordination stage's fractions.
+  const auto distribution = csv_numbers(csv("scene-1-adhesion-contact-numbers-0"));
+  const auto final_fractions = csv_numbers(query_csv(
+      store(), "SELECT contacts, fraction FROM contact_number_distribution WHERE scene_id = 1 AND "
+               "component = 0 ORDER BY contacts"));
+  ASSERT_FALSE(final_fractions.empty());
+  EXPECT_NE(read_file_text(dir() / "scene-1-adhesion-contact-numbers-0.csv")
+                .find(fmt::format("step_{:.0f}", steps.back())),
+            std::string::npos);
+  for (const auto& row : final_fractions) {
+    const auto z = static_cast<std::size_t>(row[0]);
+    ASSERT_LT(z, distribution.size());
+    EXPECT_NEAR(distribution[z].back(), row[1], 1e-12) << "z = " << z;
+  }
 }
 
 TEST_F(ReportTest, OverlapHistogramCountsTheStoredContacts) {

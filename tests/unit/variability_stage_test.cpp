@@ -164,6 +164,49 @@ TEST(VariabilityStage, RecoversTheSpreadLawAndCountsTheExcluded) {
   EXPECT_EQ(out.read_doubles("d_star/components").size(), 100u);
 }
 
+// Fig. 4.15: beyond the simulated N the stage resamples the models only.
+// With the largest simulated N = 8000, factor 4 and 2 points: N = 16 000
+// and 32 000; the LMPM's spread keeps falling like N^-1/2 (four times the
+// particles, half the spread; R = 100 resamplings: to about 20 %), and the
+// fits are evaluated there.
+TEST(VariabilityStage, ResamplesTheModelsBeyondTheSimulatedN) {
+  const VariabilityStage stage;
+  GroupRun run(stage);
+  prepare(run, {1000, 2000, 4000, 8000}, 0);
+  run.param("extrapolation_factor") = 4.0;
+  run.param("extrapolation_points") = 2;
+  const StageResult result = run.run();
+  const auto simulated = testing::table(stage, result, "variability");
+  const auto beyond = testing::table(stage, result, "variability_extrapolation");
+  ASSERT_EQ(beyond.size(), 2u);
+  EXPECT_EQ(beyond[0].at("n_particles"), 16000);
+  EXPECT_EQ(beyond[1].at("n_particles"), 32000);
+  const double at_8000 = simulated.back().at("sigma_lmpm").get<double>();
+  EXPECT_NEAR(beyond[1].at("sigma_lmpm").get<double>() / at_8000, 0.5, 0.1);
+  for (const auto& row : beyond) {
+    const double n = row.at("n_particles").get<double>();
+    const double spread = row.at("sigma_lmpm").get<double>();
+    EXPECT_EQ(row.at("point"), R"({"components.large.mean_um":15})");
+    EXPECT_NEAR(row.at("sqrt_n_sigma_lmpm").get<double>(), std::sqrt(n) * spread, 1e-15);
+    EXPECT_NEAR(row.at("dn_over_sqrt_n").get<double>(), scalar(result, "d_n") / std::sqrt(n), 1e-15);
+    EXPECT_NEAR(row.at("power_law_sigma").get<double>(),
+                scalar(result, "prefactor") * std::pow(n, scalar(result, "exponent")), 1e-12);
+    EXPECT_NEAR(row.at("dstar_sigma_lmpm").get<double>(), scalar(result, "d_star") * spread, 1e-15);
+    EXPECT_GT(row.at("sigma_lmpm_bins").get<double>(), 0.0);
+    EXPECT_GT(row.at("sigma_mc").get<double>(), 0.0);
+  }
+  store::Hdf5Reader out(run.output("variability.h5"));
+  EXPECT_EQ(out.shape("extrapolation/lmpm_components"), (std::vector<std::uint64_t>{2, 100}));
+  // The resamplings at the simulated N do not depend on the extrapolation.
+  GroupRun without(stage);
+  prepare(without, {1000, 2000, 4000, 8000}, 0);
+  without.param("extrapolation_factor") = 1.0;
+  const StageResult plain = without.run();
+  EXPECT_TRUE(testing::table(stage, plain, "variability_extrapolation").empty());
+  EXPECT_EQ(testing::table(stage, plain, "variability").back().at("sigma_lmpm"),
+            simulated.back().at("sigma_lmpm"));
+}
+
 // Diameters 4.6 to 6 um, all within the LMPM's interaction cut-off (size
 // ratio > 0.741): the model reduces to linear mixing of equal specific
 // volumes, phi = 1 - n0 for every sample, and its spread is rounding. No
