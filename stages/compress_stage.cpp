@@ -44,6 +44,7 @@ void apply_compression_section(const json& section, lammps::DriverControl& c) {
   c.barostat.temperature = section.at("barostat_temperature").get<double>();
   c.barostat.drag = section.at("barostat_drag").get<double>();
   c.barostat.precompression_factor = section.at("precompression_pressure_factor").get<double>();
+  c.neighbor.max_skin = section.at("neighbor_skin_max").get<double>();
   c.timestep.initial_fraction = section.at("initial_timestep_fraction").get<double>();
   c.timestep.initial_steps = section.at("initial_steps").get<std::int64_t>();
   c.timestep.initial_max_speed = section.at("initial_max_speed").get<double>();
@@ -105,6 +106,17 @@ CompressStage::CompressStage() {
        .min = 0.0,
        .doc = "drag factor of fix nph on the barostat (LAMMPS fix nh `drag`; 0: none, the "
               "thesis): damps the cell's oscillation about the jammed volume"},
+      {.name = "neighbor_skin_max",
+       .type = ParamType::Float,
+       .default_value = 0.0,
+       .min = 0.0,
+       .max = 10.0,
+       .unit = "d_min",
+       .doc = "while the cell collapses, the neighbour skin widens so that a list rebuild is "
+              "due about every 20 steps, up to this (a ppipe addition; 0 or at most "
+              "neighbor_skin: the skin stays neighbor_skin, the thesis). The forces are the "
+              "same with any skin; at N = 1e5 a 2 d_min skin ran the collapse 2.3 times as "
+              "fast (docs/performance.md, \"Scale\")"},
       {.name = "precompression_pressure_factor",
        .type = ParamType::Float,
        .default_value = 1.0,

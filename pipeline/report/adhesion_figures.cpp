@@ -209,8 +209,8 @@ Figure component_contact_numbers(ReportSource& source, const SceneInfo& scene,
   f.artifact_source = run_artifact_text(source, scene.id, "adhere",
                                         "timeseries/step, contact_numbers[:, 0, :]");
   const std::vector<std::size_t> checks = snapshot_checks(s.steps);
-  // The x axis: up to the largest z any shown check has particles at (the
-  // open last bin is z >= K - 1).
+  // The x axis: to one past the largest z any shown check has particles at,
+  // so that the last fall to zero is drawn (the open last bin is z >= K - 1).
   std::size_t z_end = 1;
   std::vector<std::vector<double>> columns;
   std::vector<double> z_values;
@@ -248,7 +248,8 @@ Figure component_contact_numbers(ReportSource& source, const SceneInfo& scene,
                "set xlabel 'contact number z'\nset ylabel {} noenhanced\n"
                "set xrange [-0.5:{}.5]\nset xtics 1\nset yrange [0:*]\nunset colorbox\n"
                "set key top right\nplot ",
-               gp_string("share of " + component + "'s particles"), z_end) +
+               gp_string("share of " + component + "'s particles"),
+               std::min(z_end + 1, s.bins - 1)) +
            clauses + "\n";
   return f;
 }

@@ -23,6 +23,7 @@ set(PPIPE_LAMMPS_RUNNER_SOURCES
   lammps_stage_results.cpp
   lammps_stage_runner.cpp
   mpi_launch.cpp
+  neighbor_skin_rule.cpp
   packing_monitor.cpp
   pinned_driver.cpp
   run_artifact.cpp

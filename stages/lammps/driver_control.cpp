@@ -65,6 +65,7 @@ json to_json(const DriverControl& c) {
             {"precompression_factor", c.barostat.precompression_factor}}},
           {"neighbor",
            {{"skin", c.neighbor.skin},
+            {"max_skin", c.neighbor.max_skin},
             {"collection_upper_diameters", c.neighbor.collection_upper_diameters},
             {"style", c.neighbor.style == NeighborStyle::Multi ? "multi" : "bin"}}},
           {"timestep", to_json(c.timestep)},
@@ -103,6 +104,7 @@ DriverControl driver_control_from_json(const json& j) {
     c.barostat.precompression_factor = b.at("precompression_factor").get<double>();
     const json& n = j.at("neighbor");
     c.neighbor.skin = n.at("skin").get<double>();
+    c.neighbor.max_skin = n.value("max_skin", 0.0);
     c.neighbor.collection_upper_diameters =
         n.at("collection_upper_diameters").get<std::vector<double>>();
     const std::string style = n.at("style").get<std::string>();

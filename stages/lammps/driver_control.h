@@ -19,7 +19,7 @@
 //                           "tsuji"|"tsuji/exact", surface_energy}
 //   barostat               {enabled, pressure, damping_time, temperature, drag,
 //                           precompression_factor}
-//   neighbor               {skin, collection_upper_diameters: [...],
+//   neighbor               {skin, max_skin, collection_upper_diameters: [...],
 //                           style: "multi"|"bin"}
 //   timestep               TimestepSchedule (timestep_schedule.h)
 //   exit                   ExitRule (exit_criteria.h)
@@ -66,6 +66,9 @@ enum class NeighborStyle { Multi, Bin };
 
 struct NeighborSettings {
   double skin = 0.5;
+  // > skin: the skin widens while the cell collapses, up to this
+  // (neighbor_skin_rule.h); otherwise it stays `skin`.
+  double max_skin = 0.0;
   std::vector<double> collection_upper_diameters;  // Appendix B.2, ascending
   NeighborStyle style = NeighborStyle::Multi;
 };

@@ -25,6 +25,7 @@
 #include "stages/lammps/driver_outcome.h"
 #include "stages/lammps/lammps_input.h"
 #include "stages/lammps/lammps_snapshot.h"
+#include "stages/lammps/neighbor_skin_rule.h"
 #include "stages/lammps/project_styles.h"
 #include "stages/lammps/run_artifact.h"
 #include "stages/lammps/run_checks.h"
@@ -86,6 +87,8 @@ class DriverRun {
   TimeSeriesRow record(const LammpsSnapshot& snapshot, const PackingAnalysis& analysis);
   void remember_for_next_check(const PackingAnalysis& analysis);
   void set_timestep(const PackingAnalysis& analysis);
+  // The skin of the next chunk (neighbor_skin_rule.h), from the last two checks.
+  void set_neighbor_skin();
   void write_progress(const TimeSeriesRow& row) const;
   void write_checkpoint();
   json summary(const TimeSeriesRow* row, const PackingAnalysis* analysis) const;
@@ -103,6 +106,7 @@ class DriverRun {
   double total_mass_ = 0.0;
   double initial_volume_ = 0.0;  // of the stage's start state
   ParticleClasses classes_;      // size class and component of each atom
+  double skin_in_force_ = 0.0;   // the neighbour skin LAMMPS has now
   std::int64_t steps_this_attempt_ = 0;
   // Where this attempt's wall time goes: LAMMPS's own runs, the driver's
   // checks (gathering the atoms, the contact analysis, the criteria, the
@@ -162,6 +166,7 @@ void DriverRun::start_fresh() {
   state_.precompressing =
       control_.barostat.enabled && control_.barostat.precompression_factor > 1.0;
   command(fresh_setup_commands(control_));
+  skin_in_force_ = control_.neighbor.skin;
   command(model_commands(stage_control()));
   command("run 0 post no\n");  // forces and pressure of the start state
 }
@@ -169,6 +174,7 @@ void DriverRun::start_fresh() {
 void DriverRun::resume(const Checkpoint& checkpoint) {
   state_ = checkpoint.state;
   command(resume_setup_commands(checkpoint.restart_file));
+  skin_in_force_ = control_.neighbor.skin;
   command(model_commands(stage_control()));
   command(timestep_command(checkpoint.state.timestep));
   state_.resumed_from_step = checkpoint.step;
@@ -247,6 +253,7 @@ TimeSeriesRow DriverRun::record(const LammpsSnapshot& s, const PackingAnalysis& 
   row.contacts_small_large = counts.small_large;
   row.contacts_large_large = counts.large_large;
   row.contact_numbers = std::move(counts.contact_numbers);
+  row.neighbor_skin = skin_in_force_;
   state_.rows.push_back(row);
   return row;
 }
@@ -264,6 +271,23 @@ void DriverRun::set_timestep(const PackingAnalysis& a) {
   state_.timestep = limited_timestep(
       s, state_.timestep, scheduled_timestep(s, model_.effective_modulus(), state_.step, speed));
   command(timestep_command(state_.timestep));
+}
+
+void DriverRun::set_neighbor_skin() {
+  const NeighborSettings& n = control_.neighbor;
+  double skin = n.skin;
+  const auto& rows = state_.rows;
+  if (control_.barostat.enabled && rows.size() >= 2) {
+    const TimeSeriesRow& before = rows[rows.size() - 2];
+    const TimeSeriesRow& last = rows.back();
+    skin = collapse_neighbor_skin(before.box_h, last.box_h, last.step - before.step, n.skin,
+                                  n.max_skin);
+  }
+  if (skin == skin_in_force_) return;
+  // `neighbor` between runs changes the skin only; neigh_modify's settings stay.
+  command(fmt::format("neighbor {:.17g} {}\n", skin,
+                      n.style == NeighborStyle::Multi ? "multi" : "bin"));
+  skin_in_force_ = skin;
 }
 
 void DriverRun::write_progress(const TimeSeriesRow& r) const {
@@ -419,6 +443,7 @@ int DriverRun::run() {
                     fmt::format("no exit within max_steps = {}", control_.max_steps), nullptr,
                     nullptr);
     }
+    set_neighbor_skin();
     const std::int64_t done = run_steps(chunk);
     check_started_ = Clock::now();
     if (control_.watch_pid > 0 && watched_process_gone()) {

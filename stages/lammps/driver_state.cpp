@@ -29,7 +29,8 @@ const std::vector<std::string>& time_series_columns() {
                                                    "isostatic_excess",
                                                    "contacts_small_small",
                                                    "contacts_small_large",
-                                                   "contacts_large_large"};
+                                                   "contacts_large_large",
+                                                   "neighbor_skin"};
   return columns;
 }
 
@@ -54,7 +55,8 @@ std::vector<double> time_series_values(const TimeSeriesRow& r) {
           r.isostatic_excess,
           r.contacts_small_small,
           r.contacts_small_large,
-          r.contacts_large_large};
+          r.contacts_large_large,
+          r.neighbor_skin};
 }
 
 namespace {
@@ -95,7 +97,7 @@ TimeSeriesRow time_series_row_from_json(const json& j) {
         &r.rattler_fraction, &r.zero_contact_fraction, &r.cundall, &r.pressure_ratio, &r.pressure,
         &r.virial_pressure, &r.kinetic_energy, &r.max_speed, &r.max_relative_overlap, &r.contacts,
         &r.bonded_pairs, &r.isostatic_excess, &r.contacts_small_small, &r.contacts_small_large,
-        &r.contacts_large_large}) {
+        &r.contacts_large_large, &r.neighbor_skin}) {
     *field = number_from(v[k++]);
   }
   r.box_h = j.at("box_h").get<std::array<double, 9>>();

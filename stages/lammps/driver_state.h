@@ -41,6 +41,7 @@ struct TimeSeriesRow {
   double contacts_small_small = 0.0;
   double contacts_small_large = 0.0;
   double contacts_large_large = 0.0;
+  double neighbor_skin = 0.0;  // of the steps that led here (neighbor_skin_rule.h)
   std::array<double, 9> box_h{};  // row-major, Eq. 2.16
   // components x kContactNumberBins particles by contact number
   // (contact_classes.h; Figs. 4.5, 4.7b), row-major.

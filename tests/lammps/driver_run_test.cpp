@@ -18,6 +18,7 @@
 #include "stages/lammps/child_process.h"
 #include "stages/lammps/driver_outcome.h"
 #include "stages/lammps/lammps_stage_runner.h"
+#include "stages/lammps/neighbor_skin_rule.h"
 #include "stages/lammps/run_artifact.h"
 #include "stages/physics/adhesion_release.h"
 #include "stages/physics/contact_mechanics.h"
@@ -215,6 +216,50 @@ TEST(DriverRun, TooLargeTimestepIsPhysicallyInvalid) {
     EXPECT_NE(message.find("the kinetic energy reached"), std::string::npos) << message;
   }
   EXPECT_FALSE(fs::exists(dir / kRunFileName));
+}
+
+// The collapse skin (neighbor_skin_rule.h) as the driver applies it: a
+// cell driven in fast (P ten times the default, a thirtieth of the
+// barostat's damping time; a 200-particle cell at the defaults is too
+// small to move the skin) widens the skin above the base while it
+// collapses; every chunk's skin is the rule applied to the two checks
+// before it, and never above the cap. A checkpoint at every check, so that
+// every row is in the last one (the run ends at its step limit).
+TEST(DriverRun, CollapsingCellWidensTheNeighbourSkin) {
+  scenes::point_at_the_driver();
+  testing::TempDir dir;
+  std::vector<double> upper;
+  write_lammps_data_file(dir / "start.data", scenes::bidisperse_scene(200, 5, upper), "collapse");
+  DriverControl control = scenes::compression_control(dir.path(), upper);
+  control.barostat.pressure = 1e-5;
+  control.barostat.damping_time = 300;
+  control.neighbor.max_skin = 3.0;
+  control.check_interval = 1000;
+  control.checkpoint_interval = 1000;
+  control.timestep.update_interval = 1000;
+  control.max_steps = 8000;
+  try {
+    run_lammps_driver(control, 1, quiet);
+  } catch (const stages::StageFailure& failure) {
+    EXPECT_TRUE(failure.physically_invalid()) << failure.what();
+    RecordProperty("ended", failure.what());
+  }
+  const auto checkpoint = newest_checkpoint(dir.path(), control.run_identity);
+  ASSERT_TRUE(checkpoint);
+  const auto& rows = checkpoint->state.rows;
+  ASSERT_GE(rows.size(), 4u);
+  double widest = 0.0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const double expected =
+        k < 2 ? control.neighbor.skin
+              : collapse_neighbor_skin(rows[k - 2].box_h, rows[k - 1].box_h,
+                                       rows[k - 1].step - rows[k - 2].step, control.neighbor.skin,
+                                       control.neighbor.max_skin);
+    EXPECT_EQ(rows[k].neighbor_skin, expected) << "check " << k;
+    widest = std::max(widest, rows[k].neighbor_skin);
+  }
+  EXPECT_GT(widest, control.neighbor.skin);
+  EXPECT_LE(widest, control.neighbor.max_skin);
 }
 
 TEST(DriverRun, TwoMpiRanksRunTheSameStage) {

@@ -197,7 +197,9 @@ TEST(VariabilityStage, ResamplesTheModelsBeyondTheSimulatedN) {
   }
   store::Hdf5Reader out(run.output("variability.h5"));
   EXPECT_EQ(out.shape("extrapolation/lmpm_components"), (std::vector<std::uint64_t>{2, 100}));
-  // The resamplings at the simulated N do not depend on the extrapolation.
+  // With the same seed, the resamplings at the simulated N do not depend on
+  // the extrapolation (in a campaign a group's seed follows its section's
+  // parameters, so changing the extrapolation draws those anew too).
   GroupRun without(stage);
   prepare(without, {1000, 2000, 4000, 8000}, 0);
   without.param("extrapolation_factor") = 1.0;

@@ -7,9 +7,10 @@
 # elastic filler and plastic filler, the filler's mean 160 um so that the
 # size ratio is 10), placed at phi0 = 0.05 as in Sec. 3.1. A compression to
 # jamming at these sizes takes days here, so each case runs a slice of one:
-# the fast protocol's first MAX_STEPS steps, with a check every
-# CHECK_INTERVAL steps and a checkpoint every second check (more often
-# than the fast protocol's 5000 and 50 000, so the driver's share measured
+# the thesis protocol's first MAX_STEPS steps (its initial phase, dt at T0
+# for 100 000 steps, so every chunk runs at the same dt), with a check every
+# CHECK_INTERVAL steps and a checkpoint every second check (far more often
+# than the protocol's 25 000 and 100 000, so the driver's share measured
 # here is an upper bound). The slice ends as "not converged within
 # max_steps", and its driver summary (staging/KEY/checkpoints/outcome.json)
 # holds the times: wall (the attempt), LAMMPS's runs, the driver's checks
@@ -18,10 +19,11 @@
 #
 # Usage: tools/bench/scale_bench.sh [WORK_DIR]   (default /var/tmp/ppipe-scale-bench)
 # Environment: SCALE_CASES (default "1e5:1 1e5:2 1e6:2 1e6:1", N:ranks, in
-#              the order to run), CHECK_INTERVAL (2000), MAX_STEPS_1e5
-#              (10000), MAX_STEPS_1e6 (6000), PROTOCOL (thesis; fast loses
+#              the order to run), CHECK_INTERVAL (1000), MAX_STEPS_1e5
+#              (10000), MAX_STEPS_1e6 (3000), PROTOCOL (thesis; fast loses
 #              the slice at 1e5 to a 0.14 overlap at step 2000), NEIGHBOR_SKIN
-#              (0.5, in d_min), PPIPE_BIN_DIR (default build/).
+#              (0.5, in d_min), NEIGHBOR_SKIN_MAX (0: fixed skin; the
+#              collapse skin's cap), PPIPE_BIN_DIR (default build/).
 # Each case has its own store (the rank count is not part of the key). A
 # case whose summary exists is not run again; delete its folder to rerun.
 # Writes WORK_DIR/scale.csv and prints it as a table: wall_s is the
@@ -37,9 +39,10 @@ bin_dir=${PPIPE_BIN_DIR:-$here/build}
 ppipe="$bin_dir/ppipe"
 work=${1:-/var/tmp/ppipe-scale-bench}
 cases=${SCALE_CASES:-"1e5:1 1e5:2 1e6:2 1e6:1"}
-check_interval=${CHECK_INTERVAL:-2000}
+check_interval=${CHECK_INTERVAL:-1000}
 protocol=${PROTOCOL:-thesis}
 skin=${NEIGHBOR_SKIN:-0.5}
+skin_max=${NEIGHBOR_SKIN_MAX:-0}
 [ -x "$ppipe" ] && [ -x "$bin_dir/ppipe-lammps" ] || {
   echo "build ppipe and ppipe-lammps first (tools/build.sh)" >&2
   exit 1
@@ -64,9 +67,8 @@ placement: {phi0: 0.05}
 compression:
   protocol: $protocol
   neighbor_skin: $skin
+  neighbor_skin_max: $skin_max
   check_interval: $check_interval
-  initial_steps: $check_interval
-  timestep_update_interval: $check_interval
   checkpoint_interval: $((2 * check_interval))
   max_steps: $2
 outputs: [compress]
@@ -81,7 +83,7 @@ for c in $cases; do
   case_dir="$work/n$n-r$ranks"
   mkdir -p "$case_dir"
   var="MAX_STEPS_$n"
-  max_steps=${!var:-$([ "$n" = 1e6 ] && echo 6000 || echo 10000)}
+  max_steps=${!var:-$([ "$n" = 1e6 ] && echo 3000 || echo 10000)}
   recipe "$n" "$max_steps" > "$case_dir/recipe.yaml"
   outcome=$(find "$case_dir/store/staging" -path '*/checkpoints/outcome.json' 2>/dev/null | head -1 || true)
   if [ -z "$outcome" ]; then
