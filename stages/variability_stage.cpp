@@ -116,6 +116,26 @@ bool add_scale_factor(StageResult& result, const std::string& name,
   return true;
 }
 
+// The resampled phi of each N as (N values, R) matrices: PREFIX + n_particles
+// and PREFIX + resampled/... ("" : the simulated N; "extrapolation/": beyond).
+void write_resampled(store::Hdf5Writer& out, const std::string& prefix,
+                     const std::vector<double>& counts,
+                     const std::vector<physics::ResampledPackingFractions>& resampled,
+                     std::size_t resamplings) {
+  const std::uint64_t p = counts.size();
+  std::vector<double> lmpm_matrix, bins_matrix, mc_matrix;
+  for (const auto& r : resampled) {
+    lmpm_matrix.insert(lmpm_matrix.end(), r.lmpm_components.begin(), r.lmpm_components.end());
+    bins_matrix.insert(bins_matrix.end(), r.lmpm_bins.begin(), r.lmpm_bins.end());
+    mc_matrix.insert(mc_matrix.end(), r.master_curve.begin(), r.master_curve.end());
+  }
+  const std::string group = prefix.empty() ? "resampled/" : prefix;
+  out.write(prefix + "n_particles", counts, {p});
+  out.write(group + "lmpm_components", lmpm_matrix, {p, resamplings});
+  out.write(group + "lmpm_bins", bins_matrix, {p, resamplings});
+  out.write(group + "master_curve", mc_matrix, {p, resamplings});
+}
+
 }  // namespace
 
 VariabilityStage::VariabilityStage() {
@@ -465,29 +485,10 @@ StageResult VariabilityStage::run(const StageContext& context) const {
   }
 
   store::Hdf5Writer out(context.output_dir / "variability.h5", context.identity);
-  const std::uint64_t p = points.size();
-  std::vector<double> lmpm_matrix, bins_matrix, mc_matrix;
-  for (const auto& r : resampled) {
-    lmpm_matrix.insert(lmpm_matrix.end(), r.lmpm_components.begin(), r.lmpm_components.end());
-    bins_matrix.insert(bins_matrix.end(), r.lmpm_bins.begin(), r.lmpm_bins.end());
-    mc_matrix.insert(mc_matrix.end(), r.master_curve.begin(), r.master_curve.end());
-  }
-  out.write("n_particles", counts, {p});
-  out.write("resampled/lmpm_components", lmpm_matrix, {p, resamplings});
-  out.write("resampled/lmpm_bins", bins_matrix, {p, resamplings});
-  out.write("resampled/master_curve", mc_matrix, {p, resamplings});
+  write_resampled(out, "", counts, resampled, resamplings);
+  // Under their own group, so that the arrays of the simulated N stay as they were.
   if (!extra_counts.empty()) {
-    const std::uint64_t e = extra_counts.size();
-    std::vector<double> lmpm_extra, bins_extra, mc_extra;
-    for (const auto& r : extra_resampled) {
-      lmpm_extra.insert(lmpm_extra.end(), r.lmpm_components.begin(), r.lmpm_components.end());
-      bins_extra.insert(bins_extra.end(), r.lmpm_bins.begin(), r.lmpm_bins.end());
-      mc_extra.insert(mc_extra.end(), r.master_curve.begin(), r.master_curve.end());
-    }
-    out.write("extrapolation/n_particles", extra_counts, {e});
-    out.write("extrapolation/lmpm_components", lmpm_extra, {e, resamplings});
-    out.write("extrapolation/lmpm_bins", bins_extra, {e, resamplings});
-    out.write("extrapolation/master_curve", mc_extra, {e, resamplings});
+    write_resampled(out, "extrapolation/", extra_counts, extra_resampled, resamplings);
   }
   if (has_dstar)
     out.write("d_star/components", distribution.factors, {distribution.factors.size()});

@@ -50,7 +50,8 @@ std::optional<ContactNumberSeries> read_contact_numbers(const fs::path& run) {
   return s;
 }
 
-// Where the datasets are, and why an older run has none.
+// The figure of an adhesion run from before adhere version 6, which
+// recorded no contact classes at its checks: not computed, and why.
 Figure older_run(const std::string& name, const std::string& group, const std::string& title,
                  const std::string& thesis) {
   Figure f = not_computed(name, group, title, thesis, "adhere");
