@@ -104,38 +104,74 @@ Figure compression_exit_criteria(ReportSource& source, const SceneInfo& scene, c
   return f;
 }
 
-// Fig. 4.6: Z and the shares of particles without contact, with fewer than
-// 4 contacts (the rattlers) and with at least 4 during adhesion, log step
-// scale (every contact number: adhesion_figures.cpp, Fig. 4.5).
+// Fig. 4.6: Z and the change in the non-rattler fraction during adhesion,
+// log step scale (the shares of every contact number: adhesion_figures.cpp,
+// Fig. 4.5).
 Figure adhesion_development(ReportSource& source, const SceneInfo& scene, const fs::path& run) {
   Figure f;
   f.name = fmt::format("scene-{}-adhesion-contacts", scene.id);
   f.group = scene_group(scene);
-  f.title = "Contacts during adhesion";
+  f.title = "Coordination and non-rattlers during adhesion";
   f.thesis_figures = "Fig. 4.6";
-  f.description =
-      "During the adhesion stage: the mean coordination number Z (left) and, as shares of all "
-      "particles (right), those without a contact (N_{Z=0}/N), the rattlers with fewer than 4 "
-      "contacts (N_{Z<4}/N) and the non-rattlers (N_{Z>=4}/N), from the state the compression "
-      "left (step 0) on; step + 1 on a log scale, so that step 0 is drawn.";
   f.shows = scene_shows(scene);
   f.artifact_source = artifact_text(source, scene.id, "adhere",
-                                    "timeseries/step, mean_coordination, zero_contact_fraction, "
-                                    "rattler_fraction");
-  f.data = time_series(run, {"step", "mean_coordination", "zero_contact_fraction", "rattler_fraction"});
+                                    "timeseries/step, mean_coordination, rattler_fraction");
+  const Table series = time_series(run, {"step", "mean_coordination", "rattler_fraction"});
+  // The non-rattler fraction (at least 4 contacts) and its change from the
+  // check before: what the exit criterion rattler_fraction_change follows
+  // (it compares checks change_window steps apart).
+  std::vector<double> step, z, nonrattler, change;
+  for (const auto& row : series.rows) {
+    step.push_back(number(row[0]));
+    z.push_back(number(row[1]));
+    nonrattler.push_back(1.0 - number(row[2]));
+    change.push_back(nonrattler.size() > 1
+                         ? std::abs(nonrattler.back() - nonrattler[nonrattler.size() - 2])
+                         : std::nan(""));
+  }
+  f.data = numeric_table({"step", "mean_coordination", "nonrattler_fraction", "nonrattler_change"},
+                         {step, z, nonrattler, change});
+  f.reference_sql = fmt::format(
+      "SELECT tolerance FROM adhere_exit_criteria WHERE scene_id = {} AND criterion = "
+      "'rattler_fraction_change'",
+      scene.id);
+  const Table tolerance = source.query(f.reference_sql);
+  const double limit = tolerance.rows.empty() ? std::nan("") : number(tolerance.rows[0][0]);
+  f.description =
+      "During the adhesion stage, from the state the compression left (step 0) on: the mean "
+      "coordination number Z and the share of non-rattlers N_{Z>=4}/N (left), and the change "
+      "of that share from the check before, log scale (right; a check without change is marked at the bottom), with "
+      "the tolerance of the exit criterion rattler_fraction_change (which compares checks "
+      "adhesion.change_window steps apart). Step + 1 on a log scale, so that step 0 is drawn.";
   f.width_px = 1100;
   f.height_px = 480;
+  // The log axis reaches below the tolerance and the smallest change drawn,
+  // so that the tolerance line is never on the frame.
+  double floor = std::isfinite(limit) && limit > 0 ? limit : 1.0;
+  for (double c : change) {
+    if (c > 0) floor = std::min(floor, c);
+  }
+  const std::string tolerance_line =
+      std::isfinite(limit) && limit > 0
+          ? fmt::format(", \\\n  {0} with lines ls 114 title 'tolerance {0:g}'", limit)
+          : std::string();
   f.plot = fmt::format(
       "set multiplot layout 1,2\n"
       "set logscale x\nset autoscale xfix\nset xlabel 'step + 1 (log scale)'\nset format x '10^{{%L}}'\n"
-      "set ylabel 'mean coordination number Z'\nset key bottom right\n"
-      "plot DATA using ({0} + 1):{1} with linespoints ls 102 title 'Z'\n"
-      "set ylabel 'share of particles'\nset yrange [0:1]\nset key center right\n"
-      "plot DATA using ({0} + 1):{2} with linespoints ls 115 title 'N_{{Z=0}}/N', \\\n"
-      "  DATA using ({0} + 1):{3} with linespoints ls 116 title 'N_{{Z<4}}/N', \\\n"
-      "  DATA using ({0} + 1):(1 - {3}) with linespoints ls 117 title 'N_{{Z≥4}}/N'\n"
+      "set ylabel 'mean coordination number Z'\nset y2label 'share of non-rattlers N_{{Z≥4}}/N'\n"
+      "set ytics nomirror\nset y2tics\nset y2range [0:1]\nset key bottom right\n"
+      "plot DATA using ({0} + 1):{1} with linespoints ls 102 title 'Z (left axis)', \\\n"
+      "  DATA using ({0} + 1):{2} axes x1y2 with linespoints ls 117 title 'N_{{Z≥4}}/N (right axis)'\n"
+      "unset y2tics\nunset y2label\nset ytics mirror\n"
+      "set ylabel 'change of N_{{Z≥4}}/N from the check before'\nset logscale y\n"
+      "set format y '10^{{%L}}'\nset yrange [{5:g}:*]\nset key top right\n"
+      "plot DATA using ({0} + 1):({3} > 0 ? {3} : NaN) with linespoints ls 116 "
+      "title '|Δ N_{{Z≥4}}/N|', \\\n"
+      "  DATA using ({0} + 1):({3} == 0 ? {6:g} : NaN) with points lc rgb '#D55E00' pt 11 ps 1.2 "
+      "title 'no change (at the bottom)'{4}\n"
       "unset multiplot\n",
-      col("step"), col("mean_coordination"), col("zero_contact_fraction"), col("rattler_fraction"));
+      col("step"), col("mean_coordination"), col("nonrattler_fraction"), col("nonrattler_change"),
+      tolerance_line, floor / 5, floor / 3.5);
   return f;
 }
 
@@ -283,7 +319,8 @@ std::vector<Figure> run_figures(ReportSource& source, const SceneInfo& scene) {
     figures.push_back(adhesion_development(source, scene, *adhere));
   } else {
     figures.push_back(not_computed(fmt::format("scene-{}-adhesion-contacts", scene.id), group,
-                                   "Contacts during adhesion", "Fig. 4.6", "adhere"));
+                                   "Coordination and non-rattlers during adhesion", "Fig. 4.6",
+                                   "adhere"));
   }
   if (adhere || compress) {
     figures.push_back(relative_overlaps(source, scene, adhere ? "adhere" : "compress",

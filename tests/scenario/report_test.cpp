@@ -39,7 +39,7 @@ const std::map<std::string, std::vector<std::string>> kFigures = {
     {"scene-1-diameter-distributions", {"diameter d", "probability density", "API", "filler"}},
     {"scene-1-compression-phi-z", {"packing fraction", "coordination number", "Z = 6 (isostatic)", "step"}},
     {"scene-1-compression-exit-criteria", {"Cundall parameter C", "pressure ratio PR", "C tolerance 0.01", "PR tolerance 0.001", "criterion value"}},
-    {"scene-1-adhesion-contacts", {"mean coordination number Z", "share of particles", "N"}},
+    {"scene-1-adhesion-contacts", {"mean coordination number Z", "share of non-rattlers", "from the check before", "tolerance 0.01"}},
     {"scene-1-adhesion-size-classes", {"contacts", "S-S", "S-L", "L-L", "contacts / largest during adhesion", "step + 1"}},
     {"scene-1-adhesion-contact-number-shares", {"share of particles", "z = 0", "z = 7", "z ≥ 8", "step + 1"}},
     {"scene-1-adhesion-contact-numbers-0", {"contact number z", "share of API's particles", "step 0"}},
@@ -333,6 +333,16 @@ TEST_F(ReportTest, AdhesionContactClassesAreTheRunsCountsAndEndAtTheCoordination
     EXPECT_EQ(classes[t][0], steps[t]);
     EXPECT_EQ(classes[t][2], small_large[t]);
     EXPECT_NEAR(classes[t][5], small_large[t] / largest, 1e-12);
+  }
+  // Fig. 4.6: the non-rattler share and its change from the check before.
+  const auto rattlers = run.read_doubles("timeseries/rattler_fraction");
+  const auto development = csv_numbers(csv("scene-1-adhesion-contacts"));
+  ASSERT_EQ(development.size(), steps.size());
+  for (std::size_t t = 0; t < steps.size(); ++t) {
+    EXPECT_NEAR(development[t][2], 1.0 - rattlers[t], 1e-15);
+    if (t > 0) {
+      EXPECT_NEAR(development[t][3], std::abs(rattlers[t] - rattlers[t - 1]), 1e-15);
+    }
   }
   // The final state, counted by stage coordination from particles.h5 and
   // stage packing's contact list (split at its default 95th percentile).
