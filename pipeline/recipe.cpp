@@ -326,7 +326,11 @@ class Loader {
       const bool counts_particles =
           axis.path == "sampling.target_n" ||
           (axis.path.rfind("components.", 0) == 0 && spec.name == "count");
-      for (const YAML::Node& value : it->second) {
+      // A copy of the handle: yaml-cpp's it->second goes through a temporary
+      // proxy, and a range-for over it would read the node after the proxy
+      // is gone (AddressSanitizer: stack-use-after-scope).
+      const YAML::Node values = it->second;
+      for (const YAML::Node& value : values) {
         axis.values.push_back(convert_value(value, spec, axis.path, file_));
         axis.value_locations.push_back(at(value));
         if (counts_particles) check_particle_count(axis.values.back(), axis.path, at(value));
