@@ -143,9 +143,8 @@ DriverState driver_state_from_json(const json& j) {
   s.previous_mean_coordination = j.at("previous_mean_coordination").get<double>();
   s.wall_seconds_before = j.at("wall_seconds_before").get<double>();
   s.loop_seconds_before = j.at("loop_seconds_before").get<double>();
-  // Absent from the checkpoints of drivers before the timing breakdown.
-  s.check_seconds_before = j.value("check_seconds_before", 0.0);
-  s.checkpoint_seconds_before = j.value("checkpoint_seconds_before", 0.0);
+  s.check_seconds_before = j.at("check_seconds_before").get<double>();
+  s.checkpoint_seconds_before = j.at("checkpoint_seconds_before").get<double>();
   s.steps_run_before = j.at("steps_run_before").get<std::int64_t>();
   s.attempts_before = j.at("attempts_before").get<int>();
   s.resumed_from_step = j.at("resumed_from_step").get<std::int64_t>();
