@@ -21,11 +21,20 @@ namespace {
 
 constexpr const char* kSection = "compression";
 
-// The driver acts only at checks, so what happens between them cannot be
-// scheduled: these intervals must fall on checks.
-void check_intervals(const json& section) {
+// What the schema's ranges cannot say. The driver acts only at checks, so
+// what happens between them cannot be scheduled: these intervals must fall
+// on checks.
+void check_section(const json& section) {
   for (const char* name : {"initial_steps", "timestep_update_interval", "checkpoint_interval"}) {
     lammps::require_multiple_of(section, kSection, name, "check_interval");
+  }
+  // A limit below 1 would shorten dt at every update of a moving cell.
+  const double unsettled = section.at("timestep_growth_limit_unsettled").get<double>();
+  if (unsettled != 0.0 && unsettled < 1.0) {
+    throw ParamError({std::string(kSection) + ".timestep_growth_limit_unsettled"},
+                     fmt::format("{}.timestep_growth_limit_unsettled = {} must be 0 (off) or at "
+                                 "least 1",
+                                 kSection, unsettled));
   }
 }
 
@@ -50,6 +59,9 @@ void apply_compression_section(const json& section, lammps::DriverControl& c) {
   c.timestep.initial_max_speed = section.at("initial_max_speed").get<double>();
   c.timestep.update_interval = section.at("timestep_update_interval").get<std::int64_t>();
   c.timestep.max_growth_per_update = section.at("timestep_growth_limit").get<double>();
+  c.timestep.unsettled_growth_per_update =
+      section.at("timestep_growth_limit_unsettled").get<double>();
+  c.timestep.settled_volume_change = section.at("settled_volume_change").get<double>();
   c.exit.combine = lammps::Combination::All;
   c.exit.criteria = {
       {lammps::Criterion::Cundall, section.at("cundall_tolerance").get<double>()},
@@ -163,6 +175,22 @@ CompressStage::CompressStage() {
        .min = 1.0,
        .doc = "an update may raise dt by at most this factor, so that the switch from T0 to T "
               "during the cell's collapse cannot jump it (1e9: the scripts' unlimited schedule)"},
+      {.name = "timestep_growth_limit_unsettled",
+       .type = ParamType::Float,
+       .default_value = 0.0,
+       .min = 0.0,
+       .doc = "while the cell still moves (its volume ranged by more than "
+              "settled_volume_change over the update interval), an update may raise dt by at "
+              "most this instead of timestep_growth_limit (a ppipe addition; 0: off, the "
+              "thesis). Eq. 3.1 sees slow particles in a swinging cell and would lengthen dt "
+              "until the cell comes back (docs/stability.md, finding 2)"},
+      {.name = "settled_volume_change",
+       .type = ParamType::Float,
+       .default_value = 0.02,
+       .min = 0.0,
+       .max = 1.0,
+       .doc = "the relative range of the cell volume over an update interval below which the "
+              "cell counts as settled for timestep_growth_limit_unsettled"},
       {.name = "resolve_contact_stiffness",
        .type = ParamType::Bool,
        .default_value = true,
@@ -191,13 +219,13 @@ CompressStage::CompressStage() {
   spec_.preset_param = kProtocolParam;
   spec_.presets = compression_protocols();
   spec_.params.insert(spec_.params.begin(), protocol_param(spec_.presets));
-  spec_.validate = [](const json& scene_params) { check_intervals(scene_params.at(kSection)); };
+  spec_.validate = [](const json& scene_params) { check_section(scene_params.at(kSection)); };
   spec_.min_particles = lammps::kMinParticles;
 }
 
 StageResult CompressStage::run(const StageContext& context) const {
   const json& section = context.params.at(kSection);
-  check_intervals(section);  // the recipe loader checked them too; a stage stands on its own
+  check_section(section);  // the recipe loader checked it too; a stage stands on its own
   const ParticleState placed = read_particle_state(context.input("place") / kParticleFileName);
   lammps::require_min_particles(placed.size(), "compress");
   const fs::path run_dir = context.checkpoint_dir;

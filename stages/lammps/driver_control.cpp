@@ -144,6 +144,11 @@ DriverControl driver_control_from_json(const json& j) {
             "timestep fractions must be > 0");
     require(c.timestep.max_growth_per_update >= 1.0,
             "timestep.max_growth_per_update must be >= 1");
+    require(c.timestep.unsettled_growth_per_update == 0.0 ||
+                c.timestep.unsettled_growth_per_update >= 1.0,
+            "timestep.unsettled_growth_per_update must be 0 (off) or >= 1");
+    require(c.timestep.settled_volume_change >= 0.0,
+            "timestep.settled_volume_change must be >= 0");
     require(c.timestep.min_resolved_relative_overlap >= 0.0,
             "timestep.min_resolved_relative_overlap must be >= 0");
     return c;

@@ -268,8 +268,22 @@ void DriverRun::set_timestep(const PackingAnalysis& a) {
   const TimestepSchedule& s = control_.timestep;
   const double speed =
       timestep_reference_speed(s, model_.effective_modulus(), a.max_speed, a.max_relative_overlap);
+  // The cell's volumes at the checks of the interval before this update
+  // (the current check's row is already recorded): the rows, not LAMMPS,
+  // so that a resumed run sees the same ones.
+  // Without periodic updates (update_interval 0) the one update at the end
+  // of the initial steps looks back over all of them.
+  const std::int64_t window = s.update_interval > 0 ? s.update_interval : state_.step;
+  std::vector<double> volumes;
+  for (const TimeSeriesRow& row : state_.rows) {
+    if (row.step >= state_.step - window) {
+      volumes.push_back(row.box_h[0] * row.box_h[4] * row.box_h[8]);  // det of the triangular H
+    }
+  }
+  const double growth_limit = timestep_growth_limit(s, relative_volume_range(volumes));
   state_.timestep = limited_timestep(
-      s, state_.timestep, scheduled_timestep(s, model_.effective_modulus(), state_.step, speed));
+      state_.timestep, scheduled_timestep(s, model_.effective_modulus(), state_.step, speed),
+      growth_limit);
   command(timestep_command(state_.timestep));
 }
 

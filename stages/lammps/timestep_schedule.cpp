@@ -18,7 +18,9 @@ json to_json(const TimestepSchedule& s) {
           {"resolve_contact_stiffness", s.resolve_contact_stiffness},
           {"min_resolved_relative_overlap", s.min_resolved_relative_overlap},
           {"smallest_diameter", s.smallest_diameter},
-          {"max_growth_per_update", s.max_growth_per_update}};
+          {"max_growth_per_update", s.max_growth_per_update},
+          {"unsettled_growth_per_update", s.unsettled_growth_per_update},
+          {"settled_volume_change", s.settled_volume_change}};
 }
 
 TimestepSchedule timestep_schedule_from_json(const json& j) {
@@ -32,6 +34,8 @@ TimestepSchedule timestep_schedule_from_json(const json& j) {
   s.min_resolved_relative_overlap = j.at("min_resolved_relative_overlap").get<double>();
   s.smallest_diameter = j.at("smallest_diameter").get<double>();
   s.max_growth_per_update = j.at("max_growth_per_update").get<double>();
+  s.unsettled_growth_per_update = j.at("unsettled_growth_per_update").get<double>();
+  s.settled_volume_change = j.at("settled_volume_change").get<double>();
   return s;
 }
 
@@ -72,9 +76,21 @@ double scheduled_timestep(const TimestepSchedule& s, double effective_modulus, s
   return physics::hertz_timestep(effective_modulus, speed, fraction, s.smallest_diameter, 1.0);
 }
 
-double limited_timestep(const TimestepSchedule& s, double current, double proposed) {
-  if (!(current > 0.0) || !(s.max_growth_per_update > 0.0)) return proposed;
-  return std::min(proposed, s.max_growth_per_update * current);
+double relative_volume_range(const std::vector<double>& volumes) {
+  if (volumes.size() < 2) return 0.0;
+  const auto [low, high] = std::minmax_element(volumes.begin(), volumes.end());
+  return (*high - *low) / *low;
+}
+
+double timestep_growth_limit(const TimestepSchedule& s, double volume_range) {
+  const bool unsettled = s.unsettled_growth_per_update > 0.0 &&
+                         !(volume_range <= s.settled_volume_change);  // NaN: not settled
+  return unsettled ? s.unsettled_growth_per_update : s.max_growth_per_update;
+}
+
+double limited_timestep(double current, double proposed, double growth_limit) {
+  if (!(current > 0.0) || !(growth_limit > 0.0)) return proposed;
+  return std::min(proposed, growth_limit * current);
 }
 
 }  // namespace ppipe::lammps

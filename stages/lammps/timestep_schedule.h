@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 namespace ppipe::lammps {
 
@@ -37,6 +38,18 @@ struct TimestepSchedule {
   // the same packing jammed safely at dt < 1). Doubling per update reaches
   // the Eq. 3.1 value in a few updates once the packing has settled.
   double max_growth_per_update = 2.0;
+  // The growth limit while the cell still moves (0: off, the limit above
+  // always). The particles' own speeds say nothing of the cell: while the
+  // barostat's cell swings by tens of per cent between updates (a
+  // monodisperse packing at 5000-step updates: phi 0.20, 0.36, 0.22), Eq.
+  // 3.1 sees slow particles and asks for ever longer steps, and doubling at
+  // every update loses atoms when the cell comes back (docs/stability.md,
+  // finding 2). So an update whose cell volume ranged by more than
+  // settled_volume_change (relative, over the update interval before it)
+  // may raise dt by at most this, and only a settled cell by
+  // max_growth_per_update.
+  double unsettled_growth_per_update = 0.0;
+  double settled_volume_change = 0.02;
 };
 
 nlohmann::json to_json(const TimestepSchedule& schedule);
@@ -60,8 +73,18 @@ double timestep_reference_speed(const TimestepSchedule& schedule, double effecti
 double scheduled_timestep(const TimestepSchedule& schedule, double effective_modulus,
                           std::int64_t step, double reference_speed);
 
-// `proposed` limited to max_growth_per_update times `current` (the dt in
-// force; 0 before the first, which is never limited).
-double limited_timestep(const TimestepSchedule& schedule, double current, double proposed);
+// The relative range (max - min) / min of the cell volumes seen over the
+// update interval before an update (the checks at steps >= step -
+// update_interval, the current one included); 0 for fewer than two.
+double relative_volume_range(const std::vector<double>& volumes);
+
+// The most an update may raise dt: max_growth_per_update, or
+// unsettled_growth_per_update when that is set and the cell's volume
+// ranged by more than settled_volume_change over the interval.
+double timestep_growth_limit(const TimestepSchedule& schedule, double volume_range);
+
+// `proposed` limited to `growth_limit` times `current` (the dt in force; 0
+// before the first, which is never limited).
+double limited_timestep(double current, double proposed, double growth_limit);
 
 }  // namespace ppipe::lammps

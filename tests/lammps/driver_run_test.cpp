@@ -20,6 +20,7 @@
 #include "stages/lammps/lammps_stage_runner.h"
 #include "stages/lammps/neighbor_skin_rule.h"
 #include "stages/lammps/run_artifact.h"
+#include "stages/lammps/timestep_schedule.h"
 #include "stages/physics/adhesion_release.h"
 #include "stages/physics/contact_mechanics.h"
 #include "stages/stage.h"
@@ -260,6 +261,50 @@ TEST(DriverRun, CollapsingCellWidensTheNeighbourSkin) {
   }
   EXPECT_GT(widest, control.neighbor.skin);
   EXPECT_LE(widest, control.neighbor.max_skin);
+}
+
+// The unsettled growth limit (timestep_schedule.h): the same fast collapse
+// with dt updated at every check. Every update's growth is at most the
+// limit that the cell volumes of the interval before it select, recomputed
+// here from the stored boxes; and the cell swings enough that the smaller
+// limit binds at least once, where 2 would have allowed more.
+TEST(DriverRun, ASwingingCellSlowsTheTimestepsGrowth) {
+  scenes::point_at_the_driver();
+  testing::TempDir dir;
+  std::vector<double> upper;
+  write_lammps_data_file(dir / "start.data", scenes::bidisperse_scene(200, 5, upper), "swing");
+  DriverControl control = scenes::compression_control(dir.path(), upper);
+  control.barostat.pressure = 1e-5;
+  control.barostat.damping_time = 300;
+  control.check_interval = 1000;
+  control.checkpoint_interval = 1000;
+  control.timestep.initial_steps = 1000;
+  control.timestep.update_interval = 1000;
+  control.timestep.unsettled_growth_per_update = std::pow(2.0, 0.2);
+  control.timestep.settled_volume_change = 0.02;
+  control.max_steps = 12000;
+  try {
+    run_lammps_driver(control, 1, quiet);
+  } catch (const stages::StageFailure& failure) {
+    EXPECT_TRUE(failure.physically_invalid()) << failure.what();
+  }
+  const auto checkpoint = newest_checkpoint(dir.path(), control.run_identity);
+  ASSERT_TRUE(checkpoint);
+  const auto& rows = checkpoint->state.rows;
+  ASSERT_GE(rows.size(), 6u);
+  const auto volume = [](const TimeSeriesRow& row) {
+    return row.box_h[0] * row.box_h[4] * row.box_h[8];
+  };
+  int unsettled_binding = 0;
+  for (std::size_t k = 2; k < rows.size(); ++k) {
+    // The update at check k - 1 set the dt of the steps up to check k.
+    const double range = relative_volume_range({volume(rows[k - 2]), volume(rows[k - 1])});
+    const double limit = timestep_growth_limit(control.timestep, range);
+    const double growth = rows[k].timestep / rows[k - 1].timestep;
+    EXPECT_LE(growth, limit * (1.0 + 1e-12)) << "update at step " << rows[k - 1].step;
+    if (limit < 2.0 && std::abs(growth - limit) < 1e-12 * limit) ++unsettled_binding;
+  }
+  EXPECT_GT(unsettled_binding, 0);
 }
 
 TEST(DriverRun, TwoMpiRanksRunTheSameStage) {

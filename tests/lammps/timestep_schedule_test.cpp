@@ -95,13 +95,37 @@ TEST(TimestepSchedule, ReferenceSpeedResolvesAtLeastTheGivenOverlap) {
 }
 
 TEST(TimestepSchedule, AnUpdateAtMostDoublesTheTimestep) {
-  TimestepSchedule s;  // max_growth_per_update = 2
-  EXPECT_EQ(limited_timestep(s, 0.044, 1.19), 0.088);  // the T0 -> T switch, ramped
-  EXPECT_EQ(limited_timestep(s, 0.5, 0.7), 0.7);
-  EXPECT_EQ(limited_timestep(s, 0.9, 0.3), 0.3);  // lowering is never limited
-  EXPECT_EQ(limited_timestep(s, 0.0, 1.19), 1.19);  // the first timestep
+  TimestepSchedule s;  // max_growth_per_update = 2, no unsettled limit
+  const double limit = timestep_growth_limit(s, 0.8);  // a swinging cell changes nothing
+  EXPECT_EQ(limit, 2.0);
+  EXPECT_EQ(limited_timestep(0.044, 1.19, limit), 0.088);  // the T0 -> T switch, ramped
+  EXPECT_EQ(limited_timestep(0.5, 0.7, limit), 0.7);
+  EXPECT_EQ(limited_timestep(0.9, 0.3, limit), 0.3);  // lowering is never limited
+  EXPECT_EQ(limited_timestep(0.0, 1.19, limit), 1.19);  // the first timestep
   s.max_growth_per_update = 1e9;
-  EXPECT_EQ(limited_timestep(s, 0.044, 1.19), 1.19);
+  EXPECT_EQ(limited_timestep(0.044, 1.19, timestep_growth_limit(s, 0.0)), 1.19);
+}
+
+TEST(TimestepSchedule, TheVolumeRangeIsOverTheSmallestVolume) {
+  EXPECT_EQ(relative_volume_range({}), 0.0);
+  EXPECT_EQ(relative_volume_range({7.0}), 0.0);
+  // The monodisperse cell of docs/stability.md, finding 2: phi 0.20, 0.36,
+  // 0.22 at three checks, so volumes in the ratio 1/0.20 : 1/0.36 : 1/0.22.
+  EXPECT_NEAR(relative_volume_range({5.0, 1.0 / 0.36, 1.0 / 0.22}), 0.36 / 0.20 - 1.0, 1e-12);
+  EXPECT_NEAR(relative_volume_range({100.0, 101.0, 100.5}), 0.01, 1e-12);
+}
+
+TEST(TimestepSchedule, ASwingingCellSlowsTheGrowth) {
+  TimestepSchedule s;
+  s.unsettled_growth_per_update = std::pow(2.0, 0.2);  // twofold per five updates
+  s.settled_volume_change = 0.02;
+  EXPECT_EQ(timestep_growth_limit(s, 0.8), std::pow(2.0, 0.2));
+  EXPECT_EQ(timestep_growth_limit(s, 0.0201), std::pow(2.0, 0.2));
+  EXPECT_EQ(timestep_growth_limit(s, 0.02), 2.0);  // at the tolerance: settled
+  EXPECT_EQ(timestep_growth_limit(s, 0.0), 2.0);
+  EXPECT_EQ(timestep_growth_limit(s, std::nan("")), std::pow(2.0, 0.2));  // not known to be settled
+  EXPECT_NEAR(limited_timestep(0.044, 1.19, timestep_growth_limit(s, 0.8)), 0.044 * 1.148698355,
+              1e-9);
 }
 
 TEST(TimestepSchedule, MeasuredSpeedWhenNoneIsAssumed) {

@@ -57,6 +57,8 @@ TEST(CompressStage, DefaultsAreTheThesisProtocol) {
   EXPECT_EQ(param(stage, "timestep_fraction").default_value, 10.0);
   EXPECT_EQ(param(stage, "timestep_update_interval").default_value, 25000);
   EXPECT_EQ(param(stage, "timestep_growth_limit").default_value, 2.0);  // ppipe addition
+  // ppipe addition, off: every update may grow dt by timestep_growth_limit.
+  EXPECT_EQ(param(stage, "timestep_growth_limit_unsettled").default_value, 0.0);
   EXPECT_EQ(param(stage, "check_interval").default_value, 25000);
   EXPECT_EQ(param(stage, "cundall_tolerance").default_value, 0.01);
   EXPECT_EQ(param(stage, "pressure_ratio_tolerance").default_value, 0.001);

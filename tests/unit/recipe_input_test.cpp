@@ -197,6 +197,17 @@ TEST(RecipeInput, IntervalsThatMissTheChecksAreRefusedAtLoad) {
                                "blend.yaml", stages::default_registry()));
 }
 
+TEST(RecipeInput, AGrowthLimitBelowOneIsRefusedAtLoad) {
+  EXPECT_EQ(error_of(replaced(kCompress, "  check_interval: 100\n",
+                              "  check_interval: 100\n  timestep_growth_limit_unsettled: 0.5\n")),
+            "blend.yaml:9:36: compression.timestep_growth_limit_unsettled = 0.5 must be 0 (off) "
+            "or at least 1");
+  EXPECT_NO_THROW(parse_recipe(replaced(kCompress, "  check_interval: 100\n",
+                                        "  check_interval: 100\n"
+                                        "  timestep_growth_limit_unsettled: 1.1487\n"),
+                               "blend.yaml", stages::default_registry()));
+}
+
 // --- 6: too few particles for a LAMMPS stage
 
 TEST(RecipeInput, TooFewParticlesForCompressionAreRefused) {
