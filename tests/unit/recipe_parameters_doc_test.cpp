@@ -45,7 +45,7 @@ TEST(DatabaseTablesDoc, MatchesTheStages) {
 // name, section and output, and docs/recipes.md holds the same table.
 TEST(StageNamesDoc, SchemaAndRecipesMdListTheAliases) {
   const std::string table = stage_names_markdown(stages::default_registry());
-  // The names that differ (issue: place/placement, tessellate/tessellation,
+  // The names that differ (place/placement, tessellate/tessellation,
   // packing/contacts, the input role packing).
   for (const char* row : {"| `place` | **`placement`** | `place` | `sample` |",
                           "| `tessellate` | **`tessellation`** | **`tessellation`** | "

@@ -111,6 +111,8 @@ fast-T3|{protocol: fast, timestep_fraction: 3}|{protocol: fast}
 fast-T3-adhT5W10k|{protocol: fast, timestep_fraction: 3}|{protocol: fast, timestep_fraction: 5, change_window: 10000}
 fast-P30-T3-adhT5W10k|{protocol: fast, precompression_pressure_factor: 30, timestep_fraction: 3}|{protocol: fast, timestep_fraction: 5, change_window: 10000}
 fast-G1.149|{protocol: fast, timestep_growth_limit: 1.1487}|{protocol: fast}
+fast-T4|{protocol: fast, timestep_fraction: 4}|{protocol: fast}
+fast-drag1|{protocol: fast, barostat_drag: 1.0}|{protocol: fast}
 fast-settle|{protocol: fast, timestep_growth_limit_unsettled: 1.1487}|{protocol: fast}
 fast-skin2|{protocol: fast, neighbor_skin_max: 2}|{protocol: fast}
 thesis-skin2|{protocol: thesis, neighbor_skin_max: 2}|{protocol: thesis}

@@ -15,8 +15,11 @@
 # Usage: tools/bench/stress/run.sh [--quick] [WORK_DIR]
 #   --quick   N = 300, fewer points per axis, the random recipes (measured:
 #             23 CPU minutes, 42 minutes of wall time on a loaded 2-core machine)
-#   (default) the full matrix, N = 2000, every point, the same random recipes
-#             (their sample and place results are shared with --quick)
+#   (default) the full matrix: every point of every axis; the size ratios
+#             and the compositions at N = 2000 (a wide blend needs many
+#             particles to hold its extremes), the other physical axes at
+#             N = 300 (FULL_N); the same random recipes (--quick's cases
+#             are a subset of these: the same keys)
 #   WORK_DIR  default /var/tmp/ppipe-stress (its store/ is shared by both modes)
 # Environment:
 #   PPIPE_BIN_DIR  folder holding ppipe and ppipe-lammps (default build/).
@@ -29,6 +32,9 @@
 #                  adhesion_timestep restitution stiffness_pressure
 #                  surface_energy composition random_place random_lammps)
 #   LIMIT_SECONDS  wall-time limit of one campaign (default 420 quick, 10800 full)
+#   FULL_N         N of the full matrix's axes other than size ratio and
+#                  composition (default 300; 2000 runs everything at N = 2000,
+#                  about a day on 2 cores)
 # Writes WORK_DIR/<mode>/cases.tsv (one line per case: what ran and how it
 # ended), table.md, table.csv, and prints the table.
 set -uo pipefail
@@ -46,9 +52,11 @@ work=${1:-/var/tmp/ppipe-stress}
 }
 store="$work/store"
 if [ "$quick" = 1 ]; then
-  mode=quick; prefix="stress-quick"; n=300; limit=${LIMIT_SECONDS:-420}
+  mode=quick; prefix="stress-quick"; n=300; n_wide=300; limit=${LIMIT_SECONDS:-420}
 else
-  mode=full; prefix="stress"; n=2000; limit=${LIMIT_SECONDS:-10800}
+  # n: the axes of one parameter on the bimodal blend; n_wide: the size
+  # ratios and compositions, whose extremes need many particles to exist.
+  mode=full; prefix="stress"; n=${FULL_N:-300}; n_wide=2000; limit=${LIMIT_SECONDS:-10800}
 fi
 out="$work/$mode"
 mkdir -p "$out/recipes" "$out/logs"
@@ -173,7 +181,7 @@ random_blend() {
 }
 if wanted composition; then
   physical_case "minor1e-3" composition "API mass 1e-3" \
-    "$(tri_blend 0.001 0.949 0.05; echo "sampling: {target_n: $n}")" "" ""
+    "$(tri_blend 0.001 0.949 0.05; echo "sampling: {target_n: $n_wide}")" "" ""
   physical_case "one-particle" composition "filler count 1" \
     "$(tri_blend 0.7 0.3 0 | sed 's/mass_fraction: 0.3,/mass_fraction: 0.3, count: 1,/' |
        grep -v lubricant; echo "sampling: {tolerance: 2.0e-2}")" "" ""
@@ -240,7 +248,7 @@ if wanted adhesion_timestep; then
 fi
 if wanted size_ratio; then
   for lambda in $(pick "1 5 20 100" "1 2 5 10 20 50 100"); do
-    physical_case "lambda$lambda" size_ratio "$lambda" "$(size_ratio_blend "$lambda" "$n")" "" ""
+    physical_case "lambda$lambda" size_ratio "$lambda" "$(size_ratio_blend "$lambda" "$n_wide")" "" ""
   done
 fi
 
