@@ -1,9 +1,13 @@
 #include "pipeline/recipe_yaml.h"
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/mark.h>
+#include <yaml-cpp/parser.h>
 
 #include <cstdint>
 #include <map>
+#include <sstream>
 #include <vector>
 
 #include "pipeline/recipe.h"
@@ -86,21 +90,67 @@ SourceLocation second_document(const std::string& text, const std::string& file)
   return {file, line, 1};
 }
 
+// Where the documents of a YAML stream start, without building them.
+// yaml-cpp 0.7 (Debian 12) has a parser that, at a token no node can begin
+// with (a ',' outside [] or {}), reports an empty document and leaves the
+// token where it is, so the next call reports another at the same place:
+// YAML::LoadAll then loops forever, allocating (found by the recipe
+// fuzzer: tests/fuzz/regressions/stray-comma-hang.yaml; yaml-cpp fixed it
+// upstream in 2024). Two documents starting at one position are that
+// loop, not a second document.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// Throws RecipeError at a token the parser is stuck on, or at the start of
+// a second document; at most two documents are looked at.
+void require_one_document(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+  }
+  if (starts.marks.size() < 2) return;
+  const YAML::Mark& first = starts.marks[0];
+  const YAML::Mark& second = starts.marks[1];
+  if (second.pos == first.pos) {
+    const char at = first.pos >= 0 && static_cast<std::size_t>(first.pos) < text.size()
+                        ? text[static_cast<std::size_t>(first.pos)]
+                        : ' ';
+    throw RecipeError({file, first.line + 1, first.column + 1},
+                      fmt::format("YAML syntax error: unexpected '{}' (no value can start "
+                                  "with it here)",
+                                  at));
+  }
+  throw RecipeError(second_document(text, file),
+                    "a second YAML document; a recipe is one document (remove the '---' "
+                    "and what follows, or merge it into the first)");
+}
+
 }  // namespace
 
 YAML::Node parse_recipe_yaml(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    require_one_document(text, file);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw RecipeError({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
   }
-  if (documents.size() > 1) {
-    throw RecipeError(second_document(text, file),
-                      "a second YAML document; a recipe is one document (remove the '---' "
-                      "and what follows, or merge it into the first)");
-  }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   TreeCheck(file).visit(root);
   return root;
 }

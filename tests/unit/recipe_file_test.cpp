@@ -82,6 +82,21 @@ TEST(RecipeFile, ASecondDocumentIsRefused) {
                                stages::default_registry()));
 }
 
+// yaml-cpp 0.7's LoadAll never returns on a stream whose next token no
+// value can start with: it reported an empty document there without taking
+// the token, again and again, allocating (the fuzzer's 1788-byte find,
+// tests/fuzz/regressions/stray-comma-hang.yaml, grew to 2 GB in 2 min).
+TEST(RecipeFile, AStrayCommaIsASyntaxErrorNotAHang) {
+  EXPECT_EQ(parse_error(",\n" + std::string(kRecipe)),
+            "blend.yaml:1:1: YAML syntax error: unexpected ',' (no value can start with it here)");
+  EXPECT_EQ(parse_error("# a comment\n,# another\n" + std::string(kRecipe)),
+            "blend.yaml:2:1: YAML syntax error: unexpected ',' (no value can start with it here)");
+  // A document, its end marker, then the comma: the second document.
+  EXPECT_EQ(parse_error(std::string(kRecipe) + "...\n,\n").rfind("blend.yaml:", 0), 0u);
+  EXPECT_NE(parse_error(std::string(kRecipe) + "...\n,\n").find("a second YAML document"),
+            std::string::npos);
+}
+
 TEST(Utf8, FindsTheFirstMalformedByte) {
   EXPECT_EQ(first_invalid_utf8("plain ascii"), std::nullopt);
   EXPECT_EQ(first_invalid_utf8("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"), std::nullopt);
