@@ -149,6 +149,17 @@ class Loader {
     check_keys(root, allowed_top_level_keys(), "");
     const YAML::Node campaign = root["campaign"];
     if (!campaign) throw RecipeError({file_, 1, 1}, "missing 'campaign' (the campaign's name)");
+    // `campaign:` with nothing after it (or only a comment) is a null node,
+    // which convert_value passes on as "not given" (found by the fuzzer).
+    // A null node's mark is the next token's, so the message points at the key.
+    if (campaign.IsNull()) {
+      SourceLocation where = at(campaign);
+      for (auto it = root.begin(); it != root.end(); ++it) {
+        const YAML::Node key = it->first;  // a copy: `it->first` is a temporary proxy's
+        if (key.IsScalar() && key.Scalar() == "campaign") where = at(key);
+      }
+      throw RecipeError(where, "campaign has no value (the campaign's name)");
+    }
     const ParamSpec campaign_spec{.name = "campaign", .type = ParamType::String};
     recipe.campaign = convert_value(campaign, campaign_spec, "campaign", file_).get<std::string>();
     if (recipe.campaign.empty()) throw RecipeError(at(campaign), "campaign must not be empty");

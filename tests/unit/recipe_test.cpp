@@ -151,6 +151,13 @@ TEST(Recipe, UnknownOutput) {
 TEST(Recipe, MissingCampaignAndComponents) {
   EXPECT_EQ(error_of("seed: 1\n"), "blend.yaml:1:1: missing 'campaign' (the campaign's name)");
   EXPECT_EQ(error_of("campaign: x\n"), "blend.yaml:1:1: missing 'components' (the blend)");
+  // A key without a value, or with only a comment after it, is a null node
+  // (the fuzzer's find: a raw JSON type error and exit 3 before).
+  EXPECT_EQ(error_of("campaign:\nseed: 1\n"),
+            "blend.yaml:1:1: campaign has no value (the campaign's name)");
+  EXPECT_EQ(error_of("campaign: #imodal-nsweep\nseed: 1\n").rfind("blend.yaml:1:", 0), 0u);
+  EXPECT_NE(error_of("campaign: #imodal-nsweep\nseed: 1\n").find("campaign has no value"),
+            std::string::npos);
 }
 
 TEST(Recipe, NumberFractionsNeedACount) {
