@@ -277,7 +277,7 @@ void DriverRun::set_timestep(const PackingAnalysis& a) {
   std::vector<double> volumes;
   for (const TimeSeriesRow& row : state_.rows) {
     if (row.step >= state_.step - window) {
-      volumes.push_back(row.box_h[0] * row.box_h[4] * row.box_h[8]);  // det of the triangular H
+      volumes.push_back(cell_volume(row));
     }
   }
   const double growth_limit = timestep_growth_limit(s, relative_volume_range(volumes));
@@ -428,8 +428,7 @@ int DriverRun::run() {
                                 atom_type_count(handle_));
   }
   if (checkpoint && !state_.rows.empty()) {
-    const auto& h = state_.rows.front().box_h;
-    initial_volume_ = h[0] * h[4] * h[8];
+    initial_volume_ = cell_volume(state_.rows.front());
   }
 
   if (!checkpoint) {

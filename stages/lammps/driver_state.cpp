@@ -6,6 +6,10 @@
 
 namespace ppipe::lammps {
 
+double cell_volume(const TimeSeriesRow& row) {
+  return row.box_h[0] * row.box_h[4] * row.box_h[8];
+}
+
 using nlohmann::json;
 
 const std::vector<std::string>& time_series_columns() {

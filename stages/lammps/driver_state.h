@@ -48,6 +48,9 @@ struct TimeSeriesRow {
   std::vector<std::int32_t> contact_numbers;
 };
 
+// The cell's volume at a row: det H of the upper-triangular box_h.
+double cell_volume(const TimeSeriesRow& row);
+
 // The columns of the time series in run.h5, in this order (all but box_h).
 const std::vector<std::string>& time_series_columns();
 std::vector<double> time_series_values(const TimeSeriesRow& row);

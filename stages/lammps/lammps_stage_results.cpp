@@ -71,7 +71,7 @@ void add_run_results(const json& s, const std::string& stage, stages::StageResul
   result.add("relative_overlap_p99", s.at("relative_overlap_p99").get<double>());
   result.add("contacts", last.contacts, "contacts");
   result.add("bonded_pairs", last.bonded_pairs, "pairs");
-  result.add("cell_volume", last.box_h[0] * last.box_h[4] * last.box_h[8], "d_min^3");
+  result.add("cell_volume", cell_volume(last), "d_min^3");
   // Bits of the criteria that ended the run: 1 cundall, 2 pressure_ratio,
   // 4 zero_contact_fraction, 8 rattler_fraction_change, 16
   // coordination_change (the names are in <stage>_exit_criteria).
